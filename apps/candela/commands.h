@@ -1,0 +1,35 @@
+// The subcommands of the candela CLI.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace candela::cli {
+
+struct RenderOptions {
+  std::string scene;
+  std::string output;
+  std::optional<std::string> integrator;
+  std::optional<int> spp;
+  std::optional<double> time_s;
+  std::optional<int> max_depth;
+  std::optional<unsigned long long> seed;
+  std::vector<std::string> set;
+  int threads = 0;
+  double exposure = 0.0;
+  bool quiet = false;
+};
+
+void add_render_command(CLI::App& app, RenderOptions& options);
+int run_render(const RenderOptions& options);
+
+struct InfoOptions {
+  std::string scene;
+};
+void add_info_command(CLI::App& app, InfoOptions& options);
+int run_info(const InfoOptions& options);
+
+}  // namespace candela::cli

@@ -1,0 +1,61 @@
+#include <fmt/format.h>
+
+#include <cstdio>
+#include <map>
+
+#include "commands.h"
+#include "candela/geometry/accel.h"
+#include "candela/scene/scene_json.h"
+
+namespace candela::cli {
+
+void add_info_command(CLI::App& app, InfoOptions& o) {
+  CLI::App* cmd = app.add_subcommand("info", "load a scene and print what it holds");
+  cmd->add_option("scene", o.scene, "scene file")->required();
+}
+
+int run_info(const InfoOptions& o) {
+  const Scene scene = load_scene(o.scene);
+  std::map<std::string, int> shape_types, light_types, material_types;
+  size_t spheres = 0;
+  for (const Shape& s : scene.shapes) {
+    ++shape_types[s.type];
+    if (std::holds_alternative<SphereShape>(s.geometry)) ++spheres;
+  }
+  for (const Light& l : scene.lights) ++light_types[light_type_name(l)];
+  int emissive = 0;
+  for (const Material& m : scene.materials) {
+    ++material_types[material_type_name(m.model)];
+    if (!is_black(m.emission)) ++emissive;
+  }
+  const auto list = [](const std::map<std::string, int>& m) {
+    std::string s;
+    for (const auto& [k, v] : m) s += fmt::format("{}{} {}", s.empty() ? "" : ", ", v, k);
+    return s.empty() ? std::string("none") : s;
+  };
+  const Bounds3 b = scene_bounds(scene);
+  const CameraDesc& c = scene.camera;
+  std::printf("%s", fmt::format("scene      {}\n", scene.path).c_str());
+  std::printf("%s", fmt::format("shapes     {} ({})\n", scene.shapes.size(), list(shape_types)).c_str());
+  std::printf("%s", fmt::format("triangles  {}\nspheres    {}\n", scene_triangle_count(scene), spheres).c_str());
+  std::printf("%s", fmt::format("lights     {} ({}), emissive materials {}\n", scene.lights.size(),
+                                list(light_types), emissive).c_str());
+  std::printf("%s", fmt::format("materials  {} ({})\n", scene.materials.size(), list(material_types)).c_str());
+  std::printf("%s", fmt::format("bounds     [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n",
+                                b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z).c_str());
+  std::printf("%s", fmt::format("camera     {} at [{:.6g}, {:.6g}, {:.6g}] looking at [{:.6g}, {:.6g}, {:.6g}], "
+                                "{}, {}x{}\n",
+                                c.type == CameraDesc::Type::kPerspective ? "perspective" : "orthographic",
+                                c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y,
+                                c.look_at.z,
+                                c.type == CameraDesc::Type::kPerspective
+                                    ? fmt::format("fov {:.6g} deg", c.fov_deg)
+                                    : fmt::format("height {:.6g}", c.ortho_height),
+                                c.width, c.height).c_str());
+  std::printf("%s", fmt::format("render     integrator {}, spp {}, seed {}\n", scene.render.integrator,
+                                scene.render.spp ? std::to_string(*scene.render.spp) : "default",
+                                scene.render.seed).c_str());
+  return 0;
+}
+
+}  // namespace candela::cli

@@ -1,0 +1,36 @@
+// candela: one scene file, every classic lighting algorithm.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <cstdio>
+
+#include "commands.h"
+#include "candela/core/error.h"
+#include "candela/integrators/integrator.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{fmt::format("candela: a renderer in which one scene renders with every classic "
+                           "lighting algorithm.\nIntegrators: {}",
+                           candela::known_integrator_names())};
+  app.require_subcommand(1);
+  candela::cli::RenderOptions render;
+  candela::cli::InfoOptions info;
+  candela::cli::add_render_command(app, render);
+  candela::cli::add_info_command(app, info);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    if (app.got_subcommand("render")) return candela::cli::run_render(render);
+    if (app.got_subcommand("info")) return candela::cli::run_info(info);
+  } catch (const candela::InputError& e) {
+    std::fprintf(stderr, "candela: error: %s\n", e.what());
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "candela: internal error: %s\n", e.what());
+    return 3;
+  }
+  return 0;
+}

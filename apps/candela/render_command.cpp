@@ -1,0 +1,101 @@
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
+
+#include "commands.h"
+#include "candela/core/error.h"
+#include "candela/core/log.h"
+#include "candela/core/parallel.h"
+#include "candela/core/progress.h"
+#include "candela/film/image_format.h"
+#include "candela/film/image_io.h"
+#include "candela/render/render_job.h"
+#include "candela/scene/scene_json.h"
+
+namespace candela::cli {
+
+namespace {
+
+// The render in progress, for the SIGINT handler: it only sets an atomic flag, so the render
+// stops at the next tile and the image so far is written. A second Ctrl-C exits at once.
+RenderControl* g_active_control = nullptr;
+
+extern "C" void on_sigint(int) {
+  if (g_active_control) g_active_control->cancel = true;
+  std::signal(SIGINT, SIG_DFL);
+}
+
+}  // namespace
+
+void add_render_command(CLI::App& app, RenderOptions& o) {
+  CLI::App* cmd = app.add_subcommand("render", "render a scene to an image");
+  cmd->add_option("scene", o.scene, "scene file (JSON, DESIGN.md section 2)")->required();
+  cmd->add_option("-o,--output", o.output, "output image: .exr, .pfm or .png (default: SCENE.png)");
+  cmd->add_option("-i,--integrator", o.integrator, "integrator (overrides render.integrator)");
+  cmd->add_option("--spp", o.spp, "samples per pixel")->check(CLI::PositiveNumber);
+  cmd->add_option("--time", o.time_s, "time budget in seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--max-depth", o.max_depth, "maximum path depth")->check(CLI::Range(-1, 1 << 20));
+  cmd->add_option("--seed", o.seed, "random seed");
+  cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE, e.g. local.shadows=true");
+  cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--exposure", o.exposure, "exposure in stops for PNG output");
+  cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+}
+
+int run_render(const RenderOptions& o) {
+  if (o.quiet) set_log_level(LogLevel::kWarning);
+  Scene scene = load_scene(o.scene);
+  if (o.integrator) {
+    scene.render.integrator = *o.integrator;
+    scene.render.integrator_pointer.clear();
+  }
+  if (o.spp) scene.render.spp = *o.spp;
+  if (o.time_s) scene.render.time_budget_s = *o.time_s;
+  if (o.max_depth) scene.render.max_depth = *o.max_depth;
+  if (o.seed) scene.render.seed = *o.seed;
+  for (const std::string& s : o.set) apply_setting_override(scene, s);
+  find_integrator(scene.render.integrator);  // fail before any work on an unknown name
+
+  const std::string output =
+      o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
+  check_output_path(output);
+
+  ThreadLimit thread_limit(o.threads);
+  RenderControl control;
+  g_active_control = &control;
+  std::signal(SIGINT, on_sigint);
+
+  RenderResult result;
+  {
+    const bool terminal = ::isatty(STDERR_FILENO) != 0;
+    std::unique_ptr<ProgressReporter> progress;
+    if (!o.quiet)
+      progress = std::make_unique<ProgressReporter>(
+          control, fmt::format("{} {}x{}", scene.render.integrator, scene.camera.width,
+                               scene.camera.height),
+          terminal);
+    result = render_scene(scene, control);
+    if (progress) progress->finish();
+  }
+  g_active_control = nullptr;
+  std::signal(SIGINT, SIG_DFL);
+
+  WriteOptions wo;
+  wo.exposure = o.exposure;
+  write_image(output, result.film->resolve(), wo);
+  const uint64_t done = result.film->total_samples();
+  const uint64_t total = static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
+  if (result.interrupted) {
+    log_warning("interrupted: wrote '{}' with {} of {} samples ({:.1f}%)", output, done, total,
+                100.0 * done / std::max<uint64_t>(total, 1));
+    return 130;
+  }
+  if (!o.quiet)
+    log_info("wrote '{}' ({}, {} spp, prepare {:.3f} s, render {:.3f} s)", output,
+             result.integrator, result.spp, result.prepare_s, result.render_s);
+  return 0;
+}
+
+}  // namespace candela::cli

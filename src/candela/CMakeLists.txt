@@ -1,0 +1,13 @@
+# The candela library: every app, test and benchmark links this one target.
+# Each module lists its own sources in sources.cmake (explicit lists, no globbing).
+set(CANDELA_SOURCES)
+foreach(module core scene geometry camera materials lights film integrators render)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
+endforeach()
+
+add_library(candela STATIC ${CANDELA_SOURCES})
+target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
+target_link_libraries(candela
+  PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
+  PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader)

@@ -1,0 +1,94 @@
+#include "candela/core/sampling.h"
+
+#include <cmath>
+
+namespace candela {
+
+uint32_t permute_index(uint32_t i, uint32_t len, uint32_t pattern) {
+  // Kensler 2013, Listing 3 ("permute"), with the cycle-walking loop for non-power-of-two len.
+  uint32_t w = len - 1;
+  w |= w >> 1;
+  w |= w >> 2;
+  w |= w >> 4;
+  w |= w >> 8;
+  w |= w >> 16;
+  do {
+    i ^= pattern;
+    i *= 0xe170893d;
+    i ^= pattern >> 16;
+    i ^= (i & w) >> 4;
+    i ^= pattern >> 8;
+    i *= 0x0929eb3f;
+    i ^= pattern >> 23;
+    i ^= (i & w) >> 1;
+    i *= 1 | pattern >> 27;
+    i *= 0x6935fa69;
+    i ^= (i & w) >> 11;
+    i *= 0x74dcb303;
+    i ^= (i & w) >> 2;
+    i *= 0x9e501cc3;
+    i ^= (i & w) >> 2;
+    i *= 0xc860a3df;
+    i &= w;
+    i ^= i >> 5;
+  } while (i >= len);
+  return (i + pattern) % len;
+}
+
+namespace {
+// Kensler 2013, Listing 3 ("randfloat"): a hashed float in [0,1) from (i, pattern).
+double hashed_unit(uint32_t i, uint32_t p) {
+  i ^= p;
+  i ^= i >> 17;
+  i ^= i >> 10;
+  i *= 0xb36534e5;
+  i ^= i >> 12;
+  i ^= i >> 21;
+  i *= 0x93fc4795;
+  i ^= 0xdf6e307f;
+  i ^= i >> 17;
+  i *= 1 | p >> 18;
+  return static_cast<double>(i) * 0x1.0p-32;
+}
+}  // namespace
+
+Vec2 cmj_sample(uint32_t s, uint32_t n_samples, uint32_t pattern) {
+  // Kensler 2013, Listing 4 ("cmj"), aspect ratio 1.
+  const auto m = static_cast<uint32_t>(std::sqrt(static_cast<double>(n_samples)));
+  const uint32_t n = (n_samples + m - 1) / m;
+  s = permute_index(s, n_samples, pattern * 0x51633e2d);
+  const uint32_t sx = permute_index(s % m, m, pattern * 0x68bc21eb);
+  const uint32_t sy = permute_index(s / m, n, pattern * 0x02e5be93);
+  const double jx = hashed_unit(s, pattern * 0x967a889b);
+  const double jy = hashed_unit(s, pattern * 0x368cc8b7);
+  return Vec2((sx + (sy + jx) / n) / m, (s + jy) / n_samples);
+}
+
+Vec2 sample_disk_concentric(const Vec2& u) {
+  const Vec2 o = 2.0 * u - Vec2(1.0);
+  if (o.x == 0.0 && o.y == 0.0) return Vec2(0.0);
+  double r, theta;
+  if (std::abs(o.x) > std::abs(o.y)) {
+    r = o.x;
+    theta = (kPi / 4.0) * (o.y / o.x);
+  } else {
+    r = o.y;
+    theta = kPi / 2.0 - (kPi / 4.0) * (o.x / o.y);
+  }
+  return r * Vec2(std::cos(theta), std::sin(theta));
+}
+
+Vec3 sample_cosine_hemisphere(const Vec2& u) {
+  const Vec2 d = sample_disk_concentric(u);
+  const double z = std::sqrt(std::max(0.0, 1.0 - d.x * d.x - d.y * d.y));
+  return Vec3(d.x, d.y, z);
+}
+
+Vec3 sample_uniform_sphere(const Vec2& u) {
+  const double z = 1.0 - 2.0 * u.x;
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  const double phi = 2.0 * kPi * u.y;
+  return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+}
+
+}  // namespace candela

@@ -1,0 +1,120 @@
+// OpenEXR through the general FrameBuffer API: Imf::RgbaOutputFile would store half floats,
+// and a render's radiance is written losslessly as 32-bit float instead.
+#include <Iex.h>
+#include <ImfChannelList.h>
+#include <ImfFrameBuffer.h>
+#include <ImfHeader.h>
+#include <ImfIO.h>
+#include <ImfInputFile.h>
+#include <ImfOutputFile.h>
+#include <ImfStdIO.h>
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "candela/film/image_formats.h"
+
+namespace candela::image_format {
+
+namespace {
+
+constexpr size_t kPixelStride = 3 * sizeof(float);
+
+// Serves an EXR file that image_io.cpp has already read into memory.
+class MemoryIStream : public Imf::IStream {
+ public:
+  MemoryIStream(std::string_view bytes, const std::string& name)
+      : Imf::IStream(name.c_str()), bytes_(bytes) {}
+
+  bool read(char c[], int n) override {
+    if (n < 0 || pos_ > bytes_.size() || static_cast<size_t>(n) > bytes_.size() - pos_)
+      throw Iex::InputExc("unexpected end of file");
+    std::memcpy(c, bytes_.data() + pos_, static_cast<size_t>(n));
+    pos_ += static_cast<size_t>(n);
+    return pos_ < bytes_.size();
+  }
+  uint64_t tellg() override { return pos_; }
+  void seekg(uint64_t pos) override { pos_ = pos; }
+
+ private:
+  std::string_view bytes_;
+  uint64_t pos_ = 0;
+};
+
+}  // namespace
+
+std::string encode_exr(const Image& image) {
+  Imf::Header header(image.width, image.height);
+  header.compression() = Imf::ZIP_COMPRESSION;
+  // OpenEXR only reads through the slices' pointers when writing.
+  char* base = reinterpret_cast<char*>(const_cast<float*>(image.rgb.data()));
+  const size_t row_stride = kPixelStride * image.width;
+  Imf::FrameBuffer frame_buffer;
+  const char* const names[] = {"R", "G", "B"};
+  for (int c = 0; c < 3; ++c) {
+    header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
+    frame_buffer.insert(names[c],
+                        Imf::Slice(Imf::FLOAT, base + c * sizeof(float), kPixelStride, row_stride));
+  }
+  Imf::StdOSStream stream;
+  {
+    // The destructor writes the line offset table, so it must run before stream.str().
+    Imf::OutputFile file(stream, header);
+    file.setFrameBuffer(frame_buffer);
+    file.writePixels(image.height);
+  }
+  return stream.str();
+}
+
+Image decode_exr(std::string_view bytes, const std::string& name) {
+  MemoryIStream stream(bytes, name);
+  Imf::InputFile file(stream);
+  const Imath::Box2i window = file.header().dataWindow();
+  const int64_t width = int64_t{window.max.x} - window.min.x + 1;
+  const int64_t height = int64_t{window.max.y} - window.min.y + 1;
+  if (width <= 0 || height <= 0 || width > (1 << 30) / height)
+    throw std::runtime_error(fmt::format("unsupported EXR data window {} x {}", width, height));
+
+  const Imf::ChannelList& channels = file.header().channels();
+  std::string found;
+  for (auto it = channels.begin(); it != channels.end(); ++it)
+    found += fmt::format("{}{}", found.empty() ? "" : ", ", it.name());
+  // Colour from R, G, B; failing all three, grey from Y (a luminance-only file).
+  const bool grey = !channels.findChannel("R") && !channels.findChannel("G") &&
+                    !channels.findChannel("B") && channels.findChannel("Y");
+  const std::vector<const char*> names =
+      grey ? std::vector<const char*>{"Y"} : std::vector<const char*>{"R", "G", "B"};
+  std::string missing;
+  for (const char* n : names)
+    if (!channels.findChannel(n)) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", n);
+  if (!missing.empty())
+    throw std::runtime_error(
+        fmt::format("EXR file lacks channel(s) {} (needs R, G, B or Y; found: {})", missing,
+                    found.empty() ? "none" : found));
+  for (const char* n : names) {
+    const Imf::Channel* channel = channels.findChannel(n);
+    if (channel->xSampling != 1 || channel->ySampling != 1)
+      throw std::runtime_error(
+          fmt::format("EXR channel {} is subsampled, which is unsupported", n));
+  }
+
+  Image image(static_cast<int>(width), static_cast<int>(height));
+  char* base = reinterpret_cast<char*>(image.rgb.data());
+  const size_t row_stride = kPixelStride * static_cast<size_t>(width);
+  Imf::FrameBuffer frame_buffer;
+  for (size_t c = 0; c < names.size(); ++c)
+    frame_buffer.insert(names[c], Imf::Slice::Make(Imf::FLOAT, base + c * sizeof(float), window,
+                                                   kPixelStride, row_stride));
+  file.setFrameBuffer(frame_buffer);
+  file.readPixels(window.min.y, window.max.y);
+  if (grey)
+    for (size_t i = 0; i < image.rgb.size(); i += 3)
+      image.rgb[i + 1] = image.rgb[i + 2] = image.rgb[i];
+  return image;
+}
+
+}  // namespace candela::image_format

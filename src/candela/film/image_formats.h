@@ -1,0 +1,32 @@
+// Internal to the film module: one encoder/decoder pair per file format, working on bytes in
+// memory. image_io.cpp picks the format by extension, does the file I/O (atomic writes) and
+// puts the path in front of the reason when one of these throws.
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "candela/film/film.h"
+
+namespace candela::image_format {
+
+// Each decoder throws std::exception (std::runtime_error, or Iex::BaseExc from OpenEXR) whose
+// what() is the reason without the path.
+
+// OpenEXR, 32-bit float R, G, B, ZIP compression (image_exr.cpp).
+std::string encode_exr(const Image& image);
+// Any R, G, B or Y channels, half, float or uint; `name` only appears in OpenEXR's messages.
+Image decode_exr(std::string_view bytes, const std::string& name);
+
+// Portable Float Map, little-endian, rows bottom to top (image_pfm.cpp).
+std::string encode_pfm(const Image& image);
+Image decode_pfm(std::string_view bytes);
+
+// 8-bit sRGB PNG after scaling by 2^exposure (image_stb.cpp).
+std::string encode_png(const Image& image, double exposure);
+// PNG or JPEG, 8 or 16 bits, decoded from sRGB to linear.
+Image decode_sdr(std::string_view bytes);
+// Radiance RGBE (.hdr), already linear.
+Image decode_hdr(std::string_view bytes);
+
+}  // namespace candela::image_format

@@ -1,0 +1,25 @@
+// Image files: .exr (OpenEXR, 32-bit float, linear), .pfm (linear float RGB), .png (sRGB,
+// clamped 8-bit, after exposure). Readers for .exr, .pfm, .png/.jpg and .hdr (linear for EXR,
+// PFM, HDR; 8-bit images decoded from sRGB).
+#pragma once
+
+#include <string>
+
+#include "candela/film/film.h"
+
+namespace candela {
+
+struct WriteOptions {
+  double exposure = 0.0;  // stops: the image is multiplied by 2^exposure before PNG encoding
+};
+
+// Chooses the format from the extension; throws InputError for an unknown extension (naming
+// the valid ones) or an unwritable file.
+void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
+Image read_image(const std::string& path);
+
+// sRGB transfer function (IEC 61966-2-1) and its inverse.
+double linear_to_srgb(double v);
+double srgb_to_linear(double v);
+
+}  // namespace candela

@@ -1,0 +1,119 @@
+// 8-bit images through stb: the PNG writer (sRGB, after exposure) and the PNG / JPEG / Radiance
+// HDR readers. The implementations are compiled here, static, so that another library that
+// bundles stb (tinygltf does) cannot clash with them at link time.
+#include <algorithm>
+#include <climits>
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <stdexcept>
+#include <vector>
+
+#define STB_IMAGE_STATIC
+#define STB_IMAGE_IMPLEMENTATION
+#define STBI_ONLY_PNG
+#define STBI_ONLY_JPEG
+#define STBI_ONLY_HDR
+#define STBI_FAILURE_USERMSG
+#include <stb_image.h>
+
+#define STB_IMAGE_WRITE_STATIC
+#define STB_IMAGE_WRITE_IMPLEMENTATION
+#include <stb_image_write.h>
+
+#include <fmt/format.h>
+
+#include "candela/film/image_formats.h"
+#include "candela/film/image_io.h"
+
+namespace candela::image_format {
+
+namespace {
+
+// stb takes sizes as int; refuse what it cannot hold rather than let them overflow.
+void check_stb_size(int width, int height) {
+  if (static_cast<int64_t>(3 * static_cast<int64_t>(width) + 1) * height > INT_MAX)
+    throw std::runtime_error(
+        fmt::format("{} x {} is too large for the 8-bit writer", width, height));
+}
+
+// Linear value -> 8-bit sRGB code: clamp to [0, 1], encode, round to nearest. A non-finite
+// value (a NaN from a failed sample) becomes 0 rather than an arbitrary code.
+unsigned char encode_srgb8(double v) {
+  if (!std::isfinite(v)) return 0;
+  const double s = linear_to_srgb(std::clamp(v, 0.0, 1.0));
+  return static_cast<unsigned char>(std::floor(s * 255.0 + 0.5));
+}
+
+struct StbiFree {
+  void operator()(void* p) const { stbi_image_free(p); }
+};
+
+int checked_length(std::string_view bytes) {
+  if (bytes.size() > static_cast<size_t>(INT_MAX))
+    throw std::runtime_error("file is larger than 2 GiB");
+  return static_cast<int>(bytes.size());
+}
+
+const stbi_uc* stb_bytes(std::string_view bytes) {
+  return reinterpret_cast<const stbi_uc*>(bytes.data());
+}
+
+// Copies a decoded 3-channel buffer into an Image, converting each code with `to_linear`.
+template <typename T, typename F>
+Image to_image(const T* pixels, int width, int height, F to_linear) {
+  if (!pixels) throw std::runtime_error(stbi_failure_reason());
+  Image image(width, height);
+  for (size_t i = 0; i < image.rgb.size(); ++i) image.rgb[i] = to_linear(pixels[i]);
+  return image;
+}
+
+}  // namespace
+
+std::string encode_png(const Image& image, double exposure) {
+  check_stb_size(image.width, image.height);
+  const double scale = std::exp2(exposure);
+  std::vector<unsigned char> codes(image.rgb.size());
+  for (size_t i = 0; i < codes.size(); ++i)
+    codes[i] = encode_srgb8(static_cast<double>(image.rgb[i]) * scale);
+  std::string bytes;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data),
+                                               static_cast<size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, codes.data(),
+                              3 * image.width))
+    throw std::runtime_error("PNG encoding failed");
+  return bytes;
+}
+
+Image decode_sdr(std::string_view bytes) {
+  const int length = checked_length(bytes);
+  int width = 0, height = 0, channels_in_file = 0;
+  if (stbi_is_16_bit_from_memory(stb_bytes(bytes), length)) {
+    std::unique_ptr<stbi_us, StbiFree> pixels(
+        stbi_load_16_from_memory(stb_bytes(bytes), length, &width, &height, &channels_in_file, 3));
+    return to_image(pixels.get(), width, height, [](stbi_us code) {
+      return static_cast<float>(srgb_to_linear(code / 65535.0));
+    });
+  }
+  std::unique_ptr<stbi_uc, StbiFree> pixels(
+      stbi_load_from_memory(stb_bytes(bytes), length, &width, &height, &channels_in_file, 3));
+  float table[256];
+  for (int code = 0; code < 256; ++code)
+    table[code] = static_cast<float>(srgb_to_linear(code / 255.0));
+  return to_image(pixels.get(), width, height, [&table](stbi_uc code) { return table[code]; });
+}
+
+Image decode_hdr(std::string_view bytes) {
+  const int length = checked_length(bytes);
+  // stbi_loadf would also accept an 8-bit file and undo an assumed gamma of 2.2; refuse that.
+  if (!stbi_is_hdr_from_memory(stb_bytes(bytes), length))
+    throw std::runtime_error("not a Radiance HDR (RGBE) file");
+  int width = 0, height = 0, channels_in_file = 0;
+  std::unique_ptr<float, StbiFree> pixels(
+      stbi_loadf_from_memory(stb_bytes(bytes), length, &width, &height, &channels_in_file, 3));
+  return to_image(pixels.get(), width, height, [](float v) { return v; });
+}
+
+}  // namespace candela::image_format

@@ -1,0 +1,64 @@
+// Ray queries against the scene's shapes. Embree 3 does the work; this header and accel.cpp
+// are the only files that see it (DESIGN.md section 1). Triangles are Embree triangle meshes,
+// spheres are Embree user geometry intersected exactly (intersect.cpp). Every hit is refined in
+// double precision against its primitive, so hit points are exact to double rounding.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+#include <optional>
+#include <span>
+
+#include "candela/geometry/ray.h"
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+struct Bounds3 {
+  Vec3 lo{kInfinity};
+  Vec3 hi{-kInfinity};
+  void extend(const Vec3& p) {
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool empty() const { return lo.x > hi.x; }
+};
+
+class Accel {
+ public:
+  // Keeps a reference to `scene`, which must outlive the Accel.
+  explicit Accel(const Scene& scene);
+  ~Accel();
+  Accel(const Accel&) = delete;
+  Accel& operator=(const Accel&) = delete;
+
+  std::optional<Hit> intersect(const Ray& ray) const;
+  // Any hit in (t_min, t_max): the shadow-ray query.
+  bool occluded(const Ray& ray) const;
+  // Closest hits of many coherent rays (e.g. one tile's camera rays), traced as Embree packets of
+  // 16 with the coherent-ray hint.
+  void intersect_coherent(std::span<const Ray> rays, std::span<std::optional<Hit>> hits) const;
+
+  // Embree alone, no refinement: the distance to the closest hit (inf if none), for single rays
+  // and for packets of 16. Benchmarks compare integrators against these.
+  float raw_intersect(const Ray& ray) const;
+  void raw_intersect16(const Ray* rays, float* t_out, int count) const;
+
+  const Scene& scene() const { return scene_; }
+  const Bounds3& bounds() const { return bounds_; }
+  size_t triangle_count() const { return triangle_count_; }
+
+ private:
+  struct Impl;
+  Hit make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t_embree, double u,
+               double v) const;
+  const Scene& scene_;
+  std::unique_ptr<Impl> impl_;
+  Bounds3 bounds_;
+  size_t triangle_count_ = 0;
+};
+
+Bounds3 scene_bounds(const Scene& scene);
+size_t scene_triangle_count(const Scene& scene);
+
+}  // namespace candela

@@ -1,0 +1,52 @@
+// A ray and the record of its closest hit, in world space, double precision.
+#pragma once
+
+#include "candela/core/math.h"
+
+namespace candela {
+
+struct Ray {
+  Vec3 origin{0.0};
+  Vec3 direction{0.0, 0.0, -1.0};  // unit length
+  double t_min = 0.0;
+  double t_max = kInfinity;
+
+  Vec3 at(double t) const { return origin + t * direction; }
+};
+
+struct Hit {
+  double t = kInfinity;
+  Vec3 p{0.0};          // hit point, recomputed in double precision from the exact primitive
+  Vec3 n_geo{0.0};      // unit geometric normal of the FRONT side (CCW winding / sphere outside)
+  Vec3 n_shading{0.0};  // unit shading normal (interpolated vertex normals), front side
+  Vec2 uv{0.0};         // surface parameterisation (mesh uvs, else barycentrics; sphere: lon/lat)
+  int shape = -1;       // index into Scene::shapes
+  int primitive = -1;   // triangle index within the mesh (0 for spheres)
+  int material = -1;    // index into Scene::materials
+  bool front_face = true;  // the ray arrived on the front side: dot(n_geo, direction) < 0
+};
+
+// Offset for rays leaving a surface point p: Embree intersects in float, so a secondary ray must
+// start beyond the float rounding of p (a few hundred ulps of its largest coordinate).
+inline double ray_epsilon(const Vec3& p) {
+  return 2e-5 * (1.0 + std::max(std::abs(p.x), std::max(std::abs(p.y), std::abs(p.z))));
+}
+
+// A ray from surface point p (geometric normal n_geo) towards `target`, stopping short of it;
+// the origin is pushed off the surface to the side the ray leaves from.
+inline Ray shadow_ray_to(const Vec3& p, const Vec3& n_geo, const Vec3& target) {
+  const double eps = ray_epsilon(p);
+  const Vec3 to = target - p;
+  const Vec3 origin = p + (glm::dot(to, n_geo) >= 0.0 ? eps : -eps) * n_geo;
+  const Vec3 d = target - origin;
+  const double dist = glm::length(d);
+  return Ray{origin, d / dist, 0.0, dist * (1.0 - 1e-6) - eps};
+}
+
+// A ray from p leaving along the unit direction w.
+inline Ray spawn_ray(const Vec3& p, const Vec3& n_geo, const Vec3& w, double t_max = kInfinity) {
+  const double eps = ray_epsilon(p);
+  return Ray{p + (glm::dot(w, n_geo) >= 0.0 ? eps : -eps) * n_geo, w, 0.0, t_max};
+}
+
+}  // namespace candela

@@ -1,0 +1,42 @@
+// The integrator interface (DESIGN.md section 1): prepare from a Scene, then fill a Film.
+// Virtual because the set of algorithms is open-ended and the calls are coarse-grained.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "candela/film/film.h"
+#include "candela/integrators/settings_schema.h"
+#include "candela/render/render_control.h"
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // Builds acceleration structures, light lists and the integrator's own state. Reads settings
+  // through setting_*(scene, name, key); throws InputError for settings it cannot honour.
+  virtual void prepare(const Scene& scene) = 0;
+  // Renders into `film` (already sized to the camera's resolution) until the budget in `control`
+  // is met or control.cancel is set. A cancelled render leaves every finished sample in the film.
+  virtual void render(Film& film, RenderControl& control) = 0;
+  // Samples per pixel when neither the scene nor the command line says.
+  virtual int default_spp() const { return 1; }
+};
+
+struct IntegratorInfo {
+  std::string name;
+  std::string summary;  // one line: algorithm and seed-chapter section
+  std::vector<SettingSpec> settings;
+  std::function<std::unique_ptr<Integrator>()> create;
+};
+
+const std::vector<IntegratorInfo>& integrator_registry();
+// The integrator named `name`; throws InputError "unknown integrator 'x'; known: ..." otherwise.
+const IntegratorInfo& find_integrator(const std::string& name);
+std::string known_integrator_names();  // "local, ..." in registry order
+
+}  // namespace candela

@@ -1,0 +1,47 @@
+#include "candela/integrators/opengl_lighting.h"
+
+#include <cmath>
+
+namespace candela {
+
+LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
+  LightGeometry g;
+  if (light.kind == LocalLight::Kind::kDirectional) {
+    g.to_light = -light.direction;  // position (x, y, z, 0): VP_pli = unit(x, y, z)
+    return g;
+  }
+  const Vec3 d = light.position - p;
+  g.distance = glm::length(d);
+  g.to_light = d / g.distance;
+  const Vec3& k = light.attenuation;
+  g.attenuation = 1.0 / (k.x + k.y * g.distance + k.z * g.distance * g.distance);
+  if (light.kind == LocalLight::Kind::kSpot) {
+    const double cos_axis = glm::dot(-g.to_light, light.direction);  // P_pliV . s_dli
+    g.spot = cos_axis >= light.cos_cutoff ? std::pow(std::max(cos_axis, 0.0), light.exponent)
+                                          : 0.0;
+  }
+  return g;
+}
+
+Color opengl_light_term(const OpenGLCoefficients& k, const LocalLight& light,
+                        const LightGeometry& g, const Vec3& n, const Vec3& v, bool lit) {
+  const double scale = g.attenuation * g.spot;
+  if (scale == 0.0) return Color(0.0);
+  Color c = k.ambient * light.ambient;
+  if (lit) {
+    const double n_dot_l = glm::dot(n, g.to_light);
+    if (n_dot_l > 0.0) {
+      c += n_dot_l * k.diffuse * light.diffuse;
+      const Vec3 half = g.to_light + v;
+      const double len = glm::length(half);
+      // 0^0 = 1 (spec section 2.14.1): shininess 0 gives the full specular colour. l + v = 0
+      // (viewer exactly opposite the light) has no half vector and no highlight.
+      if (len > 0.0)
+        c += std::pow(std::max(glm::dot(n, half / len), 0.0), k.shininess) * k.specular *
+             light.specular;
+    }
+  }
+  return scale * c;
+}
+
+}  // namespace candela

@@ -1,0 +1,32 @@
+#include <fmt/format.h>
+
+#include "candela/core/error.h"
+#include "candela/integrators/integrator.h"
+#include "candela/integrators/local.h"
+
+namespace candela {
+
+// To add an integrator: one entry here (name, summary, settings schema, factory) and its files
+// in integrators/sources.cmake.
+const std::vector<IntegratorInfo>& integrator_registry() {
+  static const std::vector<IntegratorInfo> registry = {
+      {"local",
+       "OpenGL 2.1 fixed-function lighting per pixel (seed chapter 6.1, 6.3; spec 2.14.1)",
+       local_settings_schema(), [] { return std::make_unique<LocalIntegrator>(); }},
+  };
+  return registry;
+}
+
+std::string known_integrator_names() {
+  std::vector<std::string> names;
+  for (const IntegratorInfo& info : integrator_registry()) names.push_back(info.name);
+  return fmt::format("{}", fmt::join(names, ", "));
+}
+
+const IntegratorInfo& find_integrator(const std::string& name) {
+  for (const IntegratorInfo& info : integrator_registry())
+    if (info.name == name) return info;
+  throw InputError(fmt::format("unknown integrator '{}'; known: {}", name, known_integrator_names()));
+}
+
+}  // namespace candela

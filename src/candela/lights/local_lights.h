@@ -1,0 +1,31 @@
+// The lights that local illumination (the `local` and `whitted` integrators) sees: every point,
+// spot and directional light of the scene, plus one or more point-like lights per emissive
+// shape (DESIGN.md section 3): a flat emitter of radiance L_e and area A becomes a spot light at
+// its centroid with I(theta) = L_e A cos(theta) on its front side, i.e. cutoff 90 and spot
+// exponent 1 (two spots back to back when the material is two-sided).
+#pragma once
+
+#include <vector>
+
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+struct LocalLight {
+  enum class Kind { kPoint, kSpot, kDirectional };
+  Kind kind = Kind::kPoint;
+  Vec3 position{0.0};
+  Vec3 direction{0.0, 0.0, -1.0};  // spot axis, or the direction a directional light travels
+  Color diffuse{1.0};              // intensity (W/sr), or irradiance for directional
+  Color ambient{0.0};
+  Color specular{1.0};
+  Vec3 attenuation{0.0, 0.0, 1.0};  // f(d) = 1/(a + b d + c d^2)
+  double cutoff_deg = 180.0;
+  double cos_cutoff = -1.0;
+  double exponent = 0.0;
+  int emitter_shape = -1;  // the emissive shape this light stands for, else -1
+};
+
+std::vector<LocalLight> make_local_lights(const Scene& scene);
+
+}  // namespace candela

@@ -1,0 +1,20 @@
+// The physical BRDF of each material (DESIGN.md section 2, last column), non-delta part only:
+// what a point or directional light contributes through L_o = f_r(wo, wi) E_i. Perfectly
+// specular materials (mirror, dielectric, smooth conductor) return 0 here.
+#pragma once
+
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+// wo: unit direction towards the viewer, wi: unit direction towards the light, n: unit shading
+// normal on wo's side. Returns f_r in 1/sr; 0 if wi is below the surface.
+Color eval_brdf(const Material& material, const Vec3& wo, const Vec3& wi, const Vec3& n);
+
+// GGX / Trowbridge-Reitz normal distribution and height-correlated Smith masking-shadowing
+// (FORMULAS.md section 6; Walter et al. 2007; Heitz 2014; pbrt-v4 convention).
+double ggx_d(double cos_theta_h, double alpha);
+double ggx_lambda(double cos_theta, double alpha);
+double ggx_g2(double cos_o, double cos_i, double alpha);
+
+}  // namespace candela

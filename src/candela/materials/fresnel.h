@@ -1,0 +1,23 @@
+// Fresnel reflectance (pbrt 4e section 9.3; Born & Wolf) and Schlick's approximation
+// (Schlick 1994; the seed chapter's F = F0 + (1 - F0)(1 - cos theta)^5).
+#pragma once
+
+#include "candela/core/spectrum.h"
+
+namespace candela {
+
+// Unpolarised reflectance of a smooth dielectric boundary. cos_theta_i is measured against the
+// normal on the incident side's convention of pbrt-v4 FrDielectric: positive = arriving from the
+// outside (eta = n_inside / n_outside), negative = from the inside (eta is inverted). 1 under
+// total internal reflection.
+double fresnel_dielectric(double cos_theta_i, double eta);
+
+// Schlick's approximation with F0 = ((eta - 1)/(eta + 1))^2; from the dense side the cosine of
+// the transmitted angle is used, and 1 under TIR (FORMULAS.md section 2).
+double fresnel_schlick(double cos_theta_i, double eta);
+
+// Reflectance of a conductor with complex relative index eta + i k, per RGB channel
+// (pbrt-v4 FrComplex). cos_theta_i in [0, 1].
+Color fresnel_conductor(double cos_theta_i, const Color& eta, const Color& k);
+
+}  // namespace candela

@@ -1,0 +1,21 @@
+// Each material's coefficients in the OpenGL / seed-chapter Phong model (DESIGN.md section 2,
+// the material table): k_a, k_d, k_s, n_s and emission e_cm.
+#pragma once
+
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+struct OpenGLCoefficients {
+  Color ambient{0.0};   // k_a (a_cm)
+  Color diffuse{0.0};   // k_d (d_cm)
+  Color specular{0.0};  // k_s (s_cm)
+  double shininess = 0.0;  // n_s (s_rm)
+  Color emission{0.0};  // e_cm
+};
+
+// `front`: whether the side being shaded is the front; emission leaves the front side only
+// unless the material is two-sided.
+OpenGLCoefficients opengl_coefficients(const Material& material, bool front);
+
+}  // namespace candela

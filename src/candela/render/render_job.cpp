@@ -1,0 +1,37 @@
+#include "candela/render/render_job.h"
+
+#include <fmt/format.h>
+
+#include "candela/core/error.h"
+
+namespace candela {
+
+RenderResult render_scene(const Scene& scene, RenderControl& control) {
+  const IntegratorInfo* info = nullptr;
+  try {
+    info = &find_integrator(scene.render.integrator);
+  } catch (const InputError& e) {
+    if (scene.render.integrator_pointer.empty()) throw;
+    throw InputError(fmt::format("{}: {}: {}", scene.path, scene.render.integrator_pointer, e.what()));
+  }
+  RenderResult result;
+  result.integrator = info->name;
+  std::unique_ptr<Integrator> integrator = info->create();
+  if (control.spp <= 0) control.spp = scene.render.spp.value_or(integrator->default_spp());
+  if (!control.time_budget_s) control.time_budget_s = scene.render.time_budget_s;
+  result.spp = control.spp;
+
+  const auto t0 = std::chrono::steady_clock::now();
+  integrator->prepare(scene);
+  const auto t1 = std::chrono::steady_clock::now();
+  result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height);
+  control.start = std::chrono::steady_clock::now();
+  if (!control.cancel) integrator->render(*result.film, control);
+  const auto t2 = std::chrono::steady_clock::now();
+  result.prepare_s = std::chrono::duration<double>(t1 - t0).count();
+  result.render_s = std::chrono::duration<double>(t2 - t1).count();
+  result.interrupted = control.cancel.load();
+  return result;
+}
+
+}  // namespace candela

@@ -1,0 +1,30 @@
+// One render from a loaded Scene to a Film: picks the integrator (scene or override), resolves
+// the sample budget and runs prepare + render. Used by the CLI, the tests and the benchmarks.
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "candela/film/film.h"
+#include "candela/integrators/integrator.h"
+#include "candela/render/render_control.h"
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+struct RenderResult {
+  std::unique_ptr<Film> film;
+  std::string integrator;
+  int spp = 0;               // the budget asked for
+  bool interrupted = false;  // cancelled before the budget was met
+  double prepare_s = 0.0;
+  double render_s = 0.0;
+};
+
+// Throws InputError for an unknown integrator (naming where its name came from and the known
+// ones) or settings the integrator cannot honour. `control.spp` is set from the scene or the
+// integrator's default if it is 0.
+RenderResult render_scene(const Scene& scene, RenderControl& control);
+
+}  // namespace candela

@@ -1,0 +1,29 @@
+// The tile loop shared by integrators that estimate pixels independently: passes of one sample
+// per pixel over the whole image (so a stop at any time leaves a uniform image), each pass split
+// into 16x16 tiles run in parallel. Cancellation is checked per tile, the time budget per pass.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+
+#include "candela/render/render_control.h"
+
+namespace candela {
+
+struct Tile {
+  int x0, y0, x1, y1;  // pixel range [x0, x1) x [y0, y1)
+  int pixel_count() const { return (x1 - x0) * (y1 - y0); }
+};
+
+inline constexpr int kTileSize = 16;
+
+// Runs passes [first_pass, control.spp) and calls fn(tile, pass) for every tile of each pass.
+// Returns the number of complete passes done (fewer than spp if cancelled or out of time).
+int run_tiled_passes(int width, int height, RenderControl& control,
+                     const std::function<void(const Tile&, int pass)>& fn, int first_pass = 0);
+
+// Seed for pixel (x, y) of an image of `width` in render `seed`: the same pixel gets the same
+// random numbers whatever the thread count or tile order.
+uint64_t pixel_seed(uint64_t seed, int x, int y, int width);
+
+}  // namespace candela

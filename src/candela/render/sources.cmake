@@ -1,0 +1,4 @@
+list(APPEND CANDELA_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/render_loop.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render_job.cpp
+)

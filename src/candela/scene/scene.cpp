@@ -1,0 +1,30 @@
+#include "candela/scene/scene.h"
+
+#include "candela/core/overloaded.h"
+
+namespace candela {
+
+
+const char* material_type_name(const MaterialModel& m) {
+  return std::visit(Overloaded{[](const DiffuseMaterial&) { return "diffuse"; },
+                               [](const PhongMaterial&) { return "phong"; },
+                               [](const MirrorMaterial&) { return "mirror"; },
+                               [](const DielectricMaterial&) { return "dielectric"; },
+                               [](const ConductorMaterial&) { return "conductor"; },
+                               [](const RoughMaterial&) { return "rough"; }},
+                    m);
+}
+
+const char* light_type_name(const Light& l) {
+  return std::visit(Overloaded{[](const PointLight&) { return "point"; },
+                               [](const SpotLight&) { return "spot"; },
+                               [](const DirectionalLight&) { return "directional"; },
+                               [](const EnvironmentLight&) { return "environment"; }},
+                    l);
+}
+
+int material_of_triangle(const TriangleMeshShape& mesh, int triangle) {
+  return mesh.face_materials.empty() ? mesh.material : mesh.face_materials[triangle];
+}
+
+}  // namespace candela

@@ -1,0 +1,181 @@
+// Scene: plain data, filled by scene_json.cpp from a file in the format of DESIGN.md section 2.
+// Nothing in here knows about JSON, Embree or any integrator.
+#pragma once
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "candela/core/math.h"
+#include "candela/core/spectrum.h"
+
+namespace candela {
+
+// ---------------------------------------------------------------------------------------------
+// Camera (DESIGN.md section 2). fov is the full vertical angle in degrees; an orthographic camera
+// shows `height` scene units vertically. Pixel (x, y), row 0 at the top, has its centre at NDC
+// ((x+0.5)/W*2-1, 1-(y+0.5)/H*2).
+struct CameraDesc {
+  enum class Type { kPerspective, kOrthographic };
+  Type type = Type::kPerspective;
+  Vec3 position{0.0, 0.0, 0.0};
+  Vec3 look_at{0.0, 0.0, -1.0};
+  Vec3 up{0.0, 1.0, 0.0};
+  double fov_deg = 40.0;
+  double ortho_height = 2.0;
+  double lens_radius = 0.0;     // thin lens (perspective only); 0 = pinhole
+  double focus_distance = 0.0;  // 0 = distance to look_at
+  int width = 512;
+  int height = 512;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Render settings. Common keys sit under "render"; each integrator's own keys in an object named
+// after it, validated against that integrator's schema (integrators/settings_schema.h).
+using SettingValue = std::variant<bool, double, std::string>;
+
+struct IntegratorSettings {
+  std::map<std::string, SettingValue> values;
+  std::map<std::string, std::string> pointers;  // key -> JSON pointer where it was given
+};
+
+struct RenderSettings {
+  std::string integrator = "local";
+  std::string integrator_pointer;  // "/render/integrator" if given in the file, else empty
+  std::optional<int> spp;          // unset: the integrator's default
+  std::optional<double> time_budget_s;
+  std::optional<int> max_depth;
+  uint64_t seed = 0;
+  std::map<std::string, IntegratorSettings> per_integrator;
+};
+
+// ---------------------------------------------------------------------------------------------
+// Materials: std::variant of plain structs. To add a type: add the struct, add it to
+// MaterialModel, and the compiler lists every std::visit that needs a case
+// (materials/opengl_coefficients.cpp, materials/brdf.cpp, scene/scene_json_materials.cpp).
+struct DiffuseMaterial {
+  Color albedo{0.8};
+};
+// The seed's Phong material: OpenGL glMaterial coefficients. Defaults are OpenGL's (Table 2.11).
+struct PhongMaterial {
+  Color ambient{0.2};
+  Color diffuse{0.8};
+  Color specular{0.0};
+  double shininess = 0.0;
+  Color reflect{0.0};  // Whitted k_r
+};
+struct MirrorMaterial {
+  Color reflectance{1.0};
+};
+enum class FresnelMode { kExact, kSchlick };
+struct DielectricMaterial {
+  double ior = 1.5;
+  Color tint{1.0};
+  FresnelMode fresnel = FresnelMode::kExact;
+};
+struct ConductorMaterial {
+  Color eta{0.2, 0.92, 1.1};  // copper (see materials/conductor_presets.cpp)
+  Color k{3.9, 2.45, 2.14};
+  double roughness = 0.0;  // GGX alpha = roughness^2; 0 = smooth (delta)
+  std::string preset;      // name of the preset eta/k came from, if any
+};
+// glTF 2.0 metallic-roughness (Khronos glTF 2.0 specification, Appendix B).
+struct RoughMaterial {
+  Color base{0.8};
+  double roughness = 0.5;
+  double metallic = 0.0;
+};
+using MaterialModel = std::variant<DiffuseMaterial, PhongMaterial, MirrorMaterial,
+                                   DielectricMaterial, ConductorMaterial, RoughMaterial>;
+
+struct Material {
+  std::string name;
+  MaterialModel model;
+  Color emission{0.0};  // radiance leaving the front side (both sides if two_sided)
+  bool two_sided = false;
+};
+
+const char* material_type_name(const MaterialModel& m);
+
+// ---------------------------------------------------------------------------------------------
+// Lights. Colours: `intensity` is W/sr for point and spot (irradiance for directional) and the
+// OpenGL diffuse colour; `ambient` and `specular` are OpenGL-model-only colours.
+// attenuation = (a, b, c): f(d) = 1/(a + b d + c d^2), the seed chapter's eq. for point sources.
+struct PointLight {
+  Vec3 position{0.0};
+  Color intensity{1.0};
+  Color ambient{0.0};
+  Color specular{1.0};
+  Vec3 attenuation{0.0, 0.0, 1.0};
+};
+// cutoff: half-angle of the cone in degrees, 180 = point light, otherwise in [0, 90].
+struct SpotLight {
+  Vec3 position{0.0};
+  Vec3 direction{0.0, 0.0, -1.0};  // unit
+  Color intensity{1.0};
+  Color ambient{0.0};
+  Color specular{1.0};
+  Vec3 attenuation{0.0, 0.0, 1.0};
+  double cutoff_deg = 180.0;
+  double exponent = 0.0;
+};
+// Light travels along `direction` (unit); OpenGL position (x, y, z, 0) = direction -(x, y, z).
+struct DirectionalLight {
+  Vec3 direction{0.0, 0.0, -1.0};
+  Color intensity{1.0};
+  Color ambient{0.0};
+  Color specular{1.0};
+};
+// Constant radiance, or an equirectangular image (EXR/HDR) scaled by `radiance`.
+struct EnvironmentLight {
+  Color radiance{1.0};
+  std::string file;  // absolute path, empty for a constant environment
+};
+using Light = std::variant<PointLight, SpotLight, DirectionalLight, EnvironmentLight>;
+
+const char* light_type_name(const Light& l);
+
+// ---------------------------------------------------------------------------------------------
+// Shapes. quad, polygon, mesh and obj are all triangle meshes after loading (transform applied,
+// polygons triangulated); spheres stay analytic. Front side: vertices counter-clockwise, i.e.
+// n = normalize((v1-v0) x (v2-v0)); a sphere's front is its outside.
+struct SphereShape {
+  Vec3 center{0.0};
+  double radius = 1.0;
+  int material = 0;
+};
+
+struct TriangleMeshShape {
+  std::vector<Vec3> positions;
+  std::vector<glm::ivec3> triangles;
+  std::vector<Vec3> normals;  // per vertex, or empty (flat shading)
+  std::vector<Vec2> uvs;      // per vertex, or empty
+  std::vector<int> face_materials;  // per triangle (OBJ MTL), or empty: all use `material`
+  int material = 0;
+};
+
+struct Shape {
+  std::string type;     // as written: sphere, quad, polygon, mesh, obj
+  std::string pointer;  // JSON pointer, e.g. /shapes/3
+  std::variant<SphereShape, TriangleMeshShape> geometry;
+};
+
+// ---------------------------------------------------------------------------------------------
+struct Scene {
+  std::string path;  // the file it was loaded from
+  CameraDesc camera;
+  RenderSettings render;
+  Color ambient{0.2};  // OpenGL LIGHT_MODEL_AMBIENT
+  std::vector<Material> materials;
+  std::vector<Light> lights;
+  std::vector<Shape> shapes;
+};
+
+int material_of_triangle(const TriangleMeshShape& mesh, int triangle);
+
+}  // namespace candela

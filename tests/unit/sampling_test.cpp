@@ -1,0 +1,78 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "candela/core/rng.h"
+#include "candela/core/sampling.h"
+
+namespace candela {
+namespace {
+
+TEST(Pcg32, ReferenceSequence) {
+  // pcg32 reference output of pcg32-demo (O'Neill): seed 42, sequence 54.
+  Pcg32 rng(54u, 42u);
+  const uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330, 0x83d2f293, 0xbfa4784b, 0xcbed606e};
+  for (uint32_t e : expected) EXPECT_EQ(rng.next_u32(), e);
+}
+
+TEST(Pcg32, UnitDoublesInRange) {
+  Pcg32 rng(1, 2);
+  double sum = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double u = rng.next_double();
+    ASSERT_GE(u, 0.0);
+    ASSERT_LT(u, 1.0);
+    sum += u;
+  }
+  // Mean of U(0,1) is 1/2 with standard error 1/sqrt(12 n); 5 standard errors.
+  EXPECT_NEAR(sum / n, 0.5, 5.0 / std::sqrt(12.0 * n));
+}
+
+TEST(Cmj, EveryOneDimensionalStratumHoldsOneSample) {
+  for (uint32_t n : {1u, 2u, 5u, 12u, 16u, 64u, 100u}) {
+    for (uint32_t pattern : {0u, 7u, 12345u}) {
+      std::set<uint32_t> ys, xs;
+      for (uint32_t s = 0; s < n; ++s) {
+        const Vec2 u = cmj_sample(s, n, pattern);
+        ASSERT_GE(u.x, 0.0);
+        ASSERT_LT(u.x, 1.0);
+        ASSERT_GE(u.y, 0.0);
+        ASSERT_LT(u.y, 1.0);
+        ys.insert(static_cast<uint32_t>(u.y * n));
+        xs.insert(static_cast<uint32_t>(u.x * n));
+      }
+      EXPECT_EQ(ys.size(), n);
+      const auto m = static_cast<uint32_t>(std::sqrt(static_cast<double>(n)));
+      if (m * ((n + m - 1) / m) == n) {  // an m x n grid fills every x stratum
+        EXPECT_EQ(xs.size(), n);
+      }
+    }
+  }
+}
+
+TEST(Cmj, PermutationIsABijection) {
+  for (uint32_t len : {1u, 3u, 10u, 33u, 256u}) {
+    std::set<uint32_t> seen;
+    for (uint32_t i = 0; i < len; ++i) seen.insert(permute_index(i, len, 0xdeadbeef));
+    EXPECT_EQ(seen.size(), len);
+    EXPECT_LT(*seen.rbegin(), len);
+  }
+}
+
+TEST(Warps, CosineHemisphereIsOnUnitHemisphere) {
+  Pcg32 rng(3, 3);
+  double mean_z = 0.0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    const Vec3 w = sample_cosine_hemisphere(Vec2(rng.next_double(), rng.next_double()));
+    ASSERT_NEAR(glm::length(w), 1.0, 1e-12);
+    ASSERT_GE(w.z, 0.0);
+    mean_z += w.z;
+  }
+  // E[cos] under pdf cos/pi is 2/3; Var = 1/2 - 4/9 = 1/18; 5 standard errors.
+  EXPECT_NEAR(mean_z / n, 2.0 / 3.0, 5.0 * std::sqrt(1.0 / 18.0 / n));
+}
+
+}  // namespace
+}  // namespace candela

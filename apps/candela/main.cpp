@@ -17,6 +17,9 @@ int main(int argc, char** argv) {
   candela::cli::InfoOptions info;
   candela::cli::add_render_command(app, render);
   candela::cli::add_info_command(app, info);
+  bool names_only = false;
+  CLI::App* list = app.add_subcommand("integrators", "list the integrators of this build");
+  list->add_flag("--names", names_only, "names only, one per line");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -25,6 +28,11 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return candela::cli::run_render(render);
     if (app.got_subcommand("info")) return candela::cli::run_info(info);
+    if (app.got_subcommand("integrators")) {
+      for (const auto& i : candela::integrator_registry())
+        std::printf("%s\n", names_only ? i.name.c_str()
+                                        : fmt::format("{:10} {}", i.name, i.summary).c_str());
+    }
   } catch (const candela::InputError& e) {
     std::fprintf(stderr, "candela: error: %s\n", e.what());
     return 1;

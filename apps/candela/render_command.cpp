@@ -56,7 +56,7 @@ int run_render(const RenderOptions& o) {
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
-  find_integrator(scene.render.integrator);  // fail before any work on an unknown name
+  resolve_integrator(scene);  // fail before any work on an unknown name
 
   const std::string output =
       o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;

@@ -69,6 +69,9 @@ Color LocalIntegrator::shade(const Ray& ray, const std::optional<Hit>& hit,
   const OpenGLCoefficients k = opengl_coefficients(material, hit->front_face);
   Color c = brdf ? k.emission : opengl_base_term(k, scene_->ambient);
   for (const LocalLight& light : lights_) {
+    // The point standing for an emissive shape does not light that shape itself (a convex or
+    // flat emitter cannot; DESIGN.md section 3).
+    if (light.emitter_shape == hit->shape) continue;
     const LightGeometry g = light_geometry(light, hit->p);
     if (g.attenuation * g.spot == 0.0) continue;
     bool lit = true;

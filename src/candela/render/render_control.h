@@ -10,7 +10,7 @@
 namespace candela {
 
 struct RenderControl {
-  int spp = 1;                          // samples per pixel to reach
+  int spp = 0;                          // samples per pixel to reach (0: scene or default)
   std::optional<double> time_budget_s;  // stop after this many seconds (at a pass boundary)
   int threads = 0;                      // 0 = all cores
 

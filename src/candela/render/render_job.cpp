@@ -6,14 +6,18 @@
 
 namespace candela {
 
-RenderResult render_scene(const Scene& scene, RenderControl& control) {
-  const IntegratorInfo* info = nullptr;
+const IntegratorInfo& resolve_integrator(const Scene& scene) {
   try {
-    info = &find_integrator(scene.render.integrator);
+    return find_integrator(scene.render.integrator);
   } catch (const InputError& e) {
     if (scene.render.integrator_pointer.empty()) throw;
-    throw InputError(fmt::format("{}: {}: {}", scene.path, scene.render.integrator_pointer, e.what()));
+    throw InputError(
+        fmt::format("{}: {}: {}", scene.path, scene.render.integrator_pointer, e.what()));
   }
+}
+
+RenderResult render_scene(const Scene& scene, RenderControl& control) {
+  const IntegratorInfo* info = &resolve_integrator(scene);
   RenderResult result;
   result.integrator = info->name;
   std::unique_ptr<Integrator> integrator = info->create();

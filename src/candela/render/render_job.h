@@ -22,6 +22,10 @@ struct RenderResult {
   double render_s = 0.0;
 };
 
+// The integrator the scene asks for; an unknown name throws InputError naming the file and JSON
+// pointer it came from (if it came from the file) and the known names.
+const IntegratorInfo& resolve_integrator(const Scene& scene);
+
 // Throws InputError for an unknown integrator (naming where its name came from and the known
 // ones) or settings the integrator cannot honour. `control.spp` is set from the scene or the
 // integrator's default if it is 0.

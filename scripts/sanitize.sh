@@ -1,0 +1,11 @@
+#!/usr/bin/env bash
+# Builds the library and the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer
+# (Debug, -O1) into build-asan/ and runs them.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANDELA_SANITIZE=ON \
+  -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"
+cmake --build build-asan
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
+export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Builds candela (Release, warnings as errors) and runs every test with ctest, then the
+# conformance scenes of ../shared/conformance with every integrator.
+# Usage: scripts/test.sh
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+scripts/setup.sh -DCANDELA_WERROR=ON -DCANDELA_BUILD_TESTS=ON
+ctest --test-dir build --output-on-failure -j "$(nproc)"
+
+conformance=../shared/conformance/check.sh
+if [ -x "$conformance" ] || [ -f "$conformance" ]; then
+  for integrator in $(build/candela integrators --names); do
+    bash "$conformance" build/candela "$integrator"
+  done
+else
+  echo "test: $conformance not found; conformance scenes skipped"
+fi

@@ -1,0 +1,6 @@
+list(APPEND CANDELA_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/opengl_coefficients.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/brdf.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/fresnel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/conductor_presets.cpp
+)

@@ -1,0 +1,201 @@
+// Scene file -> Scene (DESIGN.md section 2). This file reads the document and its top-level
+// "camera", "render" and "ambient"; scene_json_{materials,lights,shapes}.cpp read the rest.
+#include "candela/scene/scene_json.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "candela/core/error.h"
+#include "candela/core/log.h"
+#include "candela/integrators/integrator.h"
+#include "candela/integrators/settings_schema.h"
+#include "candela/scene/scene_json_parts.h"
+
+namespace candela {
+
+namespace {
+
+using scene_json::at_least;
+using scene_json::greater_than;
+using scene_json::Json;
+using scene_json::Node;
+
+constexpr int64_t kMaxResolution = 65536;
+
+// ---------------------------------------------------------------------------------------------
+// camera
+void read_camera(const Node& node, CameraDesc& camera) {
+  node.expect_object();
+  const std::string type =
+      node.has("type") ? node.child("type").choice({"perspective", "orthographic"}, "camera type")
+                       : "perspective";
+  const bool ortho = type == "orthographic";
+  std::vector<std::string> keys = {"type", "position", "look_at", "up", "resolution"};
+  if (ortho) keys.insert(keys.end(), {"height"});
+  else keys.insert(keys.end(), {"fov", "lens_radius", "focus_distance"});
+  node.check_keys(keys);
+
+  camera.type = ortho ? CameraDesc::Type::kOrthographic : CameraDesc::Type::kPerspective;
+  camera.position = node.required("position").vec3();
+  const Node look_at = node.required("look_at");
+  camera.look_at = look_at.vec3();
+  camera.up = node.vec3_or("up", camera.up);
+  const Vec3 view = camera.look_at - camera.position;
+  if (!(glm::length(view) > 0.0))
+    look_at.fail_expected("a point different from the camera's position");
+  // |up x view| = |up| |view| sin(angle); below 1e-6 rad the camera basis is undefined.
+  if (!(glm::length(glm::cross(camera.up, view)) >
+        1e-6 * glm::length(camera.up) * glm::length(view))) {
+    if (!node.has("up"))
+      node.fail("the default up [0, 1, 0] is parallel to the view direction (look_at - position); "
+                "give an \"up\"");
+    node.child("up").fail_expected(
+        "a non-zero up direction that is not parallel to the view direction (look_at - position)");
+  }
+  if (ortho) {
+    camera.ortho_height = node.number_or("height", camera.ortho_height, greater_than(0.0));
+  } else {
+    camera.fov_deg = node.number_or("fov", camera.fov_deg, scene_json::open(0.0, 180.0));
+    camera.lens_radius = node.number_or("lens_radius", camera.lens_radius, at_least(0.0));
+    camera.focus_distance =
+        node.number_or("focus_distance", camera.focus_distance, greater_than(0.0));
+  }
+  if (const auto resolution = node.optional("resolution")) {
+    const char* expected = "an array of 2 integers [width, height]";
+    if (!resolution->json().is_array()) resolution->fail_expected(expected);
+    if (resolution->json().size() != 2)
+      resolution->fail(fmt::format("expected {}, found an array of {}", expected,
+                                   resolution->json().size()));
+    camera.width = static_cast<int>(resolution->at(0).integer(1, kMaxResolution));
+    camera.height = static_cast<int>(resolution->at(1).integer(1, kMaxResolution));
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// render
+const std::vector<std::string> kCommonRenderKeys = {"integrator", "spp", "time", "max_depth",
+                                                    "seed"};
+
+// bool -> bool, number -> double, string -> string; nothing else is a setting value.
+std::optional<SettingValue> to_setting(const Json& v) {
+  if (v.is_boolean()) return SettingValue(v.get<bool>());
+  if (v.is_number()) return SettingValue(v.get<double>());
+  if (v.is_string()) return SettingValue(v.get<std::string>());
+  return std::nullopt;
+}
+
+void read_checked_settings(const Node& node, const std::vector<SettingSpec>& schema,
+                           IntegratorSettings& out) {
+  std::vector<std::string> keys;
+  for (const SettingSpec& s : schema) keys.push_back(s.key);
+  node.check_keys(keys);
+  for (const std::string& key : node.keys()) {
+    const Node value = node.child(key);
+    const SettingSpec& spec = *std::find_if(schema.begin(), schema.end(),
+                                            [&](const SettingSpec& s) { return s.key == key; });
+    const std::optional<SettingValue> converted = to_setting(value.json());
+    // A value of the wrong JSON type is checked as a value of another type, which gives the
+    // schema's own description of what it expects.
+    const SettingValue checked = converted ? *converted
+                                 : spec.type == SettingSpec::Type::kString
+                                     ? SettingValue(false)
+                                     : SettingValue(std::string());
+    const std::string expected = check_setting(spec, checked);
+    if (!expected.empty()) value.fail_expected(expected);
+    out.values[key] = checked;
+    out.pointers[key] = value.pointer();
+  }
+}
+
+void read_unchecked_settings(const Node& node, const std::string& name, IntegratorSettings& out) {
+  node.expect_object();
+  node.warn(fmt::format("the '{}' integrator is not built into this candela yet; its settings "
+                        "are kept but not checked",
+                        name));
+  for (const std::string& key : node.keys()) {
+    const Node value = node.child(key);
+    if (const auto converted = to_setting(value.json())) {
+      out.values[key] = *converted;
+      out.pointers[key] = value.pointer();
+    }
+  }
+}
+
+void read_render(const Node& node, RenderSettings& render) {
+  node.expect_object();
+  std::vector<std::string> valid = kCommonRenderKeys;
+  for (const IntegratorInfo& info : integrator_registry()) valid.push_back(info.name);
+  for (const std::string& key : node.keys()) {
+    if (std::find(kCommonRenderKeys.begin(), kCommonRenderKeys.end(), key) !=
+        kCommonRenderKeys.end())
+      continue;
+    const Node settings = node.child(key);
+    if (const std::vector<SettingSpec>* schema = find_settings_schema(key)) {
+      read_checked_settings(settings, *schema, render.per_integrator[key]);
+    } else if (is_planned_integrator(key)) {
+      read_unchecked_settings(settings, key, render.per_integrator[key]);
+    } else {
+      throw InputError(scene_json::located(
+          node.context(), settings.pointer(),
+          fmt::format("unknown key; {}valid keys: {}", scene_json::did_you_mean(key, valid),
+                      scene_json::join(valid))));
+    }
+  }
+  if (const auto integrator = node.optional("integrator")) {
+    render.integrator = integrator->nonempty_string();  // the name is checked when rendering
+    render.integrator_pointer = integrator->pointer();
+  }
+  if (const auto spp = node.optional("spp"))
+    render.spp = static_cast<int>(spp->integer(1, std::numeric_limits<int>::max()));
+  if (const auto time = node.optional("time")) render.time_budget_s = time->number(greater_than(0.0));
+  if (const auto depth = node.optional("max_depth"))
+    render.max_depth = static_cast<int>(depth->integer(-1, std::numeric_limits<int>::max()));
+  if (const auto seed = node.optional("seed")) render.seed = static_cast<uint64_t>(seed->integer(0));
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(fmt::format("{}: cannot open scene file: {}", path, std::strerror(errno)));
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(fmt::format("{}: cannot read scene file", path));
+  return text.str();
+}
+
+}  // namespace
+
+Scene load_scene(const std::string& path) { return load_scene_from_string(read_file(path), path); }
+
+Scene load_scene_from_string(const std::string& json_text, const std::string& path) {
+  const Json document = scene_json::parse_json(json_text, path);
+  scene_json::FileContext context;
+  context.file = path;
+  context.folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
+  const Node root(document, "", context);
+  if (!document.is_object()) root.fail_expected("a JSON object at the top level");
+  root.check_keys({"camera", "render", "ambient", "materials", "lights", "shapes"});
+
+  Scene scene;
+  scene.path = path;
+  read_camera(root.required("camera"), scene.camera);
+  if (const auto render = root.optional("render")) read_render(*render, scene.render);
+  scene.ambient = root.colour_or("ambient", scene.ambient);
+  if (const auto materials = root.optional("materials"))
+    scene_json::read_materials(*materials, scene);
+  const int file_material_count = static_cast<int>(scene.materials.size());
+  if (const auto lights = root.optional("lights")) scene_json::read_lights(*lights, scene);
+  if (const auto shapes = root.optional("shapes"))
+    scene_json::read_shapes(*shapes, scene, file_material_count);
+  if (scene.shapes.empty())
+    throw InputError(fmt::format("{}: scene has no shapes (add some under \"shapes\")", path));
+  return scene;
+}
+
+}  // namespace candela

@@ -1,0 +1,125 @@
+// "materials" of DESIGN.md section 2: name -> {type, ...}. Defaults are those of the structs in
+// scene.h (OpenGL's glMaterial defaults for phong).
+#include <fmt/format.h>
+
+#include "candela/materials/conductor_presets.h"
+#include "candela/scene/scene_json_parts.h"
+
+namespace candela::scene_json {
+
+namespace {
+
+const std::vector<std::string> kMaterialTypes = {"diffuse",    "phong",     "mirror",
+                                                 "dielectric", "conductor", "rough"};
+
+std::vector<std::string> material_keys(const std::string& type) {
+  std::vector<std::string> keys = {"type"};
+  if (type == "diffuse") keys.insert(keys.end(), {"albedo"});
+  if (type == "phong") keys.insert(keys.end(), {"ambient", "diffuse", "specular", "shininess", "reflect"});
+  if (type == "mirror") keys.insert(keys.end(), {"reflectance"});
+  if (type == "dielectric") keys.insert(keys.end(), {"ior", "tint", "fresnel"});
+  if (type == "conductor") keys.insert(keys.end(), {"eta", "k", "preset", "roughness"});
+  if (type == "rough") keys.insert(keys.end(), {"base", "roughness", "metallic"});
+  keys.insert(keys.end(), {"emission", "two_sided"});
+  return keys;
+}
+
+// A reflectance above 1 creates energy; it is allowed (some tests want it) but rarely meant.
+Color reflectance_or(const Node& node, const char* key, const Color& fallback) {
+  const Color c = node.colour_or(key, fallback);
+  if (max_component(c) > 1.0)
+    node.child(key).warn(fmt::format("{} {} is above 1: the surface reflects more light than it "
+                                     "receives",
+                                     key, found_text(node.child(key).json())));
+  return c;
+}
+
+ConductorMaterial read_conductor(const Node& node) {
+  ConductorMaterial c;
+  const bool has_eta = node.has("eta"), has_k = node.has("k"), has_preset = node.has("preset");
+  if (has_preset && (has_eta || has_k))
+    node.child(has_eta ? "eta" : "k")
+        .fail("'preset' and 'eta'/'k' exclude each other; give a preset, or both eta and k");
+  if (has_eta != has_k)
+    node.fail(fmt::format("missing required key '{}' (eta and k are given together, or neither)",
+                          has_eta ? "k" : "eta"));
+  if (has_eta) {
+    c.eta = node.child("eta").vec3(greater_than(0.0));
+    c.k = node.child("k").vec3(at_least(0.0));
+  } else {
+    const Node preset = has_preset ? node.child("preset") : node;
+    const std::string name = has_preset ? preset.string() : "copper";
+    const ConductorPreset* p = find_conductor_preset(name);
+    if (!p) {
+      const std::vector<std::string> names = conductor_preset_names();
+      preset.fail(fmt::format("unknown conductor preset '{}'; {}valid presets: {}", name,
+                              did_you_mean(name, names), join(names)));
+    }
+    c.eta = p->eta;
+    c.k = p->k;
+    c.preset = p->name;
+  }
+  c.roughness = node.number_or("roughness", c.roughness, closed(0.0, 1.0));
+  return c;
+}
+
+MaterialModel read_model(const Node& node, const std::string& type) {
+  if (type == "diffuse") {
+    DiffuseMaterial d;
+    d.albedo = reflectance_or(node, "albedo", d.albedo);
+    return d;
+  }
+  if (type == "phong") {
+    PhongMaterial p;
+    p.ambient = node.colour_or("ambient", p.ambient);
+    p.diffuse = node.colour_or("diffuse", p.diffuse);
+    p.specular = node.colour_or("specular", p.specular);
+    p.shininess = node.number_or("shininess", p.shininess, at_least(0.0));
+    p.reflect = node.colour_or("reflect", p.reflect);
+    return p;
+  }
+  if (type == "mirror") {
+    MirrorMaterial m;
+    m.reflectance = reflectance_or(node, "reflectance", m.reflectance);
+    return m;
+  }
+  if (type == "dielectric") {
+    DielectricMaterial d;
+    d.ior = node.number_or("ior", d.ior, greater_than(0.0));
+    d.tint = node.colour_or("tint", d.tint);
+    if (const auto f = node.optional("fresnel"))
+      d.fresnel = f->choice({"exact", "schlick"}, "Fresnel mode") == "schlick"
+                      ? FresnelMode::kSchlick
+                      : FresnelMode::kExact;
+    return d;
+  }
+  if (type == "conductor") return read_conductor(node);
+  RoughMaterial r;  // "rough": the type was checked against kMaterialTypes
+  r.base = reflectance_or(node, "base", r.base);
+  r.roughness = node.number_or("roughness", r.roughness, closed(0.0, 1.0));
+  r.metallic = node.number_or("metallic", r.metallic, closed(0.0, 1.0));
+  return r;
+}
+
+}  // namespace
+
+void read_materials(const Node& node, Scene& scene) {
+  if (!node.json().is_object()) node.fail_expected("an object of material name -> material");
+  for (const std::string& name : node.keys()) {
+    const Node m = node.child(name);
+    if (name.empty()) m.fail("a material name must not be empty");
+    if (!m.json().is_object()) m.fail_expected("a material: an object with a \"type\"");
+    if (!m.has("type"))
+      m.fail(fmt::format("missing required key 'type'; valid types: {}", join(kMaterialTypes)));
+    const std::string type = m.child("type").choice(kMaterialTypes, "material type");
+    m.check_keys(material_keys(type));
+    Material material;
+    material.name = name;
+    material.model = read_model(m, type);
+    material.emission = m.colour_or("emission", material.emission);
+    material.two_sided = m.boolean_or("two_sided", material.two_sided);
+    scene.materials.push_back(std::move(material));
+  }
+}
+
+}  // namespace candela::scene_json

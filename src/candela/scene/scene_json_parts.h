@@ -1,0 +1,25 @@
+// The parts of the scene loader (scene_json.cpp ties them together). Private to scene/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "candela/scene/json_reader.h"
+#include "candela/scene/scene.h"
+
+namespace candela::scene_json {
+
+// "materials": an object of name -> {type, ...}; appends to scene.materials in file order.
+void read_materials(const Node& node, Scene& scene);
+
+// "lights": an array of {type, ...}.
+void read_lights(const Node& node, Scene& scene);
+
+// "shapes": an array of {type, material, transform, ...}. Materials named in the file are
+// scene.materials[0, file_material_count); OBJ MTL materials are appended after them.
+void read_shapes(const Node& node, Scene& scene, int file_material_count);
+
+// An absolute path for a file named in the scene, relative to the scene file's folder.
+std::string resolve_path(const FileContext& context, const std::string& name);
+
+}  // namespace candela::scene_json

@@ -1,0 +1,303 @@
+// "shapes" of DESIGN.md section 2: sphere, quad, polygon, mesh, obj, each with a material and an
+// optional transform (scene/transform.h). Everything but spheres becomes a triangle mesh here.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "candela/core/error.h"
+#include "candela/scene/importers/obj_importer.h"
+#include "candela/scene/scene_json_parts.h"
+#include "candela/scene/transform.h"
+#include "candela/scene/triangulate.h"
+
+namespace candela::scene_json {
+
+namespace {
+
+const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh", "obj"};
+
+std::vector<std::string> shape_keys(const std::string& type) {
+  std::vector<std::string> keys = {"type"};
+  if (type == "sphere") keys.insert(keys.end(), {"center", "radius"});
+  if (type == "quad" || type == "polygon") keys.insert(keys.end(), {"vertices"});
+  if (type == "mesh") keys.insert(keys.end(), {"positions", "indices", "normals", "uvs"});
+  if (type == "obj") keys.insert(keys.end(), {"file"});
+  keys.insert(keys.end(), {"material", "transform"});
+  return keys;
+}
+
+// ---------------------------------------------------------------------------------------------
+// transform: {scale, rotate, translate} or {matrix}.
+Vec3 read_scale(const Node& node) {
+  const char* expected = "a non-zero number or an array of 3 non-zero numbers";
+  Vec3 s(1.0);
+  if (node.json().is_number()) s = Vec3(node.number());
+  else if (node.json().is_array()) s = node.vec3();
+  else node.fail_expected(expected);
+  if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) node.fail_expected(expected);
+  return s;
+}
+
+Mat4 read_matrix(const Node& node) {
+  const char* expected = "a 4x4 matrix: 4 rows of 4 numbers, or 16 numbers, row-major";
+  const std::size_t size = node.expect_array(expected);
+  double rows[4][4];
+  if (size == 16) {
+    for (int i = 0; i < 16; ++i) rows[i / 4][i % 4] = node.at(i).number();
+  } else if (size == 4) {
+    for (int r = 0; r < 4; ++r) {
+      const Node row = node.at(r);
+      if (!row.json().is_array() || row.json().size() != 4)
+        row.fail_expected("a row of 4 numbers");
+      for (int c = 0; c < 4; ++c) rows[r][c] = row.at(c).number();
+    }
+  } else {
+    node.fail(fmt::format("expected {}, found an array of {}", expected, size));
+  }
+  if (rows[3][0] != 0.0 || rows[3][1] != 0.0 || rows[3][2] != 0.0 || rows[3][3] != 1.0)
+    node.fail(fmt::format("expected an affine matrix, whose last row is [0, 0, 0, 1], found "
+                          "[{}, {}, {}, {}]",
+                          rows[3][0], rows[3][1], rows[3][2], rows[3][3]));
+  const Mat4 m = matrix_from_rows(rows);
+  double largest = 0.0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(rows[r][c]));
+  if (!(std::abs(glm::determinant(Mat3(m))) > 1e-12 * largest * largest * largest))
+    node.fail_expected("an invertible matrix (its upper-left 3x3 has determinant 0)");
+  return m;
+}
+
+Transform read_transform(const Node& node) {
+  node.check_keys({"scale", "rotate", "translate", "matrix"});
+  if (node.has("matrix")) {
+    for (const char* other : {"scale", "rotate", "translate"})
+      if (node.has(other))
+        node.child(other).fail("'matrix' excludes 'scale', 'rotate' and 'translate'");
+    return make_transform(read_matrix(node.child("matrix")));
+  }
+  const Vec3 scale = node.has("scale") ? read_scale(node.child("scale")) : Vec3(1.0);
+  Vec3 axis(0.0, 1.0, 0.0);
+  double degrees = 0.0;
+  if (const auto rotate = node.optional("rotate")) {
+    const char* expected = "[axis_x, axis_y, axis_z, degrees]";
+    if (!rotate->json().is_array()) rotate->fail_expected(expected);
+    if (rotate->json().size() != 4)
+      rotate->fail(fmt::format("expected {}, found an array of {}", expected, rotate->json().size()));
+    for (int i = 0; i < 3; ++i) axis[i] = rotate->at(i).number();
+    degrees = rotate->at(3).number();
+    if (!(glm::length(axis) > 0.0)) rotate->fail_expected("a non-zero rotation axis");
+  }
+  const Vec3 translate = node.vec3_or("translate", Vec3(0.0));
+  return make_transform(compose_srt(scale, axis, degrees, translate));
+}
+
+// ---------------------------------------------------------------------------------------------
+int find_material(const Node& node, const Scene& scene, int file_material_count) {
+  const std::string name = node.string();
+  std::vector<std::string> names;
+  for (int i = 0; i < file_material_count; ++i) {
+    if (scene.materials[i].name == name) return i;
+    names.push_back(scene.materials[i].name);
+  }
+  if (names.empty())
+    node.fail(fmt::format("unknown material '{}'; the scene defines no \"materials\"", name));
+  node.fail(fmt::format("unknown material '{}'; {}defined materials: {}", name,
+                        did_you_mean(name, names), join(names)));
+}
+
+std::vector<Vec3> read_points(const Node& node, std::string_view what) {
+  const std::size_t count = node.expect_array(what);
+  std::vector<Vec3> points(count);
+  for (std::size_t i = 0; i < count; ++i) points[i] = node.at(i).vec3();
+  return points;
+}
+
+TriangleMeshShape read_polygon(const Node& shape, bool quad) {
+  const Node vertices = shape.required("vertices");
+  const std::vector<Vec3> points =
+      read_points(vertices, quad ? "an array of 4 points" : "an array of at least 3 points");
+  if (quad && points.size() != 4)
+    vertices.fail(fmt::format("expected an array of 4 points, found an array of {}", points.size()));
+  if (!quad && points.size() < 3)
+    vertices.fail(
+        fmt::format("expected an array of at least 3 points, found an array of {}", points.size()));
+  const Triangulation t = quad ? triangulate_quad(points) : triangulate_polygon(points);
+  if (!t.ok()) vertices.fail(t.error);
+  TriangleMeshShape mesh;
+  mesh.positions = points;
+  mesh.triangles = t.triangles;
+  return mesh;
+}
+
+// Drops zero-area triangles with one warning for the shape; an error if none is left.
+void drop_degenerate(const Node& shape, TriangleMeshShape& mesh, const Node& where) {
+  std::size_t kept = 0;
+  const std::size_t total = mesh.triangles.size();
+  for (std::size_t i = 0; i < total; ++i) {
+    const glm::ivec3 t = mesh.triangles[i];
+    if (is_degenerate_triangle(mesh.positions[t.x], mesh.positions[t.y], mesh.positions[t.z]))
+      continue;
+    mesh.triangles[kept] = t;
+    if (!mesh.face_materials.empty()) mesh.face_materials[kept] = mesh.face_materials[i];
+    ++kept;
+  }
+  if (kept == 0) where.fail("every triangle has zero area");
+  if (kept < total)
+    shape.warn(fmt::format("dropped {} of {} triangles with zero area", total - kept, total));
+  mesh.triangles.resize(kept);
+  if (!mesh.face_materials.empty()) mesh.face_materials.resize(kept);
+}
+
+TriangleMeshShape read_mesh(const Node& shape) {
+  TriangleMeshShape mesh;
+  const Node positions = shape.required("positions");
+  mesh.positions = read_points(positions, "an array of points");
+  if (mesh.positions.empty()) positions.fail_expected("a non-empty array of points");
+  const int count = static_cast<int>(mesh.positions.size());
+
+  const Node indices = shape.required("indices");
+  const std::size_t triangles = indices.expect_array("an array of [i, j, k] index triples");
+  if (triangles == 0) indices.fail_expected("a non-empty array of [i, j, k] index triples");
+  for (std::size_t t = 0; t < triangles; ++t) {
+    const Node tri = indices.at(t);
+    if (!tri.json().is_array()) tri.fail_expected("an array of 3 integers");
+    if (tri.json().size() != 3)
+      tri.fail(fmt::format("expected an array of 3 integers, found an array of {}", tri.json().size()));
+    glm::ivec3 ids;
+    for (int c = 0; c < 3; ++c) ids[c] = static_cast<int>(tri.at(c).integer(0, count - 1));
+    mesh.triangles.push_back(ids);
+  }
+  auto expect_per_vertex = [&](const Node& node, const char* what) {
+    const std::size_t n = node.expect_array(fmt::format("an array of {} {}", count, what));
+    if (n != mesh.positions.size())
+      node.fail(fmt::format("expected an array of {} {} (one per position), found an array of {}",
+                            count, what, n));
+  };
+  if (const auto normals = shape.optional("normals")) {
+    expect_per_vertex(*normals, "normals");
+    for (int i = 0; i < count; ++i) {
+      const Node n = normals->at(i);
+      const Vec3 v = n.vec3();
+      if (!(glm::length(v) > 0.0)) n.fail_expected("a non-zero normal");
+      mesh.normals.push_back(glm::normalize(v));
+    }
+  }
+  if (const auto uvs = shape.optional("uvs")) {
+    expect_per_vertex(*uvs, "uvs");
+    for (int i = 0; i < count; ++i) mesh.uvs.push_back(uvs->at(i).vec2());
+  }
+  drop_degenerate(shape, mesh, indices);
+  return mesh;
+}
+
+// The OBJ's MTL materials become scene materials named "<stem>/<name>"; one already in the scene
+// under that name (defined in the file, or by an earlier obj shape) is used instead.
+void assign_mtl_materials(const Node& shape, const ObjMesh& obj, const std::string& path,
+                          TriangleMeshShape& mesh, Scene& scene) {
+  const std::size_t missing =
+      std::count(mesh.face_materials.begin(), mesh.face_materials.end(), -1);
+  if (missing > 0)
+    shape.fail(fmt::format("missing required key 'material': {} of the {} triangles of {} have no "
+                           "MTL material",
+                           missing, mesh.face_materials.size(), path));
+  std::vector<int> scene_index(obj.materials.size(), -1);
+  for (int& m : mesh.face_materials) {
+    if (scene_index[m] < 0) {
+      const Material& mtl = obj.materials[m];
+      auto it = std::find_if(scene.materials.begin(), scene.materials.end(),
+                             [&](const Material& s) { return s.name == mtl.name; });
+      if (it == scene.materials.end()) it = scene.materials.insert(scene.materials.end(), mtl);
+      scene_index[m] = static_cast<int>(it - scene.materials.begin());
+    }
+    m = scene_index[m];
+  }
+  mesh.material = mesh.face_materials.front();
+  if (std::all_of(mesh.face_materials.begin(), mesh.face_materials.end(),
+                  [&](int m) { return m == mesh.material; }))
+    mesh.face_materials.clear();
+}
+
+TriangleMeshShape read_obj(const Node& shape, Scene& scene, int file_material_count) {
+  const Node file = shape.required("file");
+  const std::string name = file.nonempty_string();
+  const std::string path = resolve_path(shape.context(), name);
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec))
+    file.fail(fmt::format("OBJ file not found: {} (\"{}\" relative to the scene file's folder)",
+                          path, name));
+  ObjMesh obj;
+  try {
+    obj = load_obj(path);
+  } catch (const InputError& e) {
+    file.fail(e.what());
+  }
+  if (obj.mesh.triangles.empty())
+    file.fail(fmt::format("{} has no faces with a non-zero area", path));
+  if (obj.dropped_faces > 0)
+    shape.warn(fmt::format("dropped {} faces of {} with zero area or not simple", obj.dropped_faces,
+                           path));
+  TriangleMeshShape mesh = std::move(obj.mesh);
+  if (const auto material = shape.optional("material")) {
+    mesh.material = find_material(*material, scene, file_material_count);
+    mesh.face_materials.clear();
+  } else {
+    assign_mtl_materials(shape, obj, path, mesh, scene);
+  }
+  return mesh;
+}
+
+}  // namespace
+
+std::string resolve_path(const FileContext& context, const std::string& name) {
+  const std::filesystem::path p(name);
+  return (p.is_absolute() ? p : context.folder / p).lexically_normal().string();
+}
+
+void read_shapes(const Node& node, Scene& scene, int file_material_count) {
+  const std::size_t count = node.expect_array("an array of shapes");
+  for (std::size_t i = 0; i < count; ++i) {
+    const Node shape = node.at(i);
+    if (!shape.json().is_object()) shape.fail_expected("a shape: an object with a \"type\"");
+    if (!shape.has("type"))
+      shape.fail(fmt::format("missing required key 'type'; valid types: {}", join(kShapeTypes)));
+    const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
+    shape.check_keys(shape_keys(type));
+    const std::optional<Transform> transform =
+        shape.has("transform") ? std::optional(read_transform(shape.child("transform")))
+                               : std::nullopt;
+    Shape out;
+    out.type = type;
+    out.pointer = shape.pointer();
+    if (type == "sphere") {
+      SphereShape s;
+      s.material = find_material(shape.required("material"), scene, file_material_count);
+      s.center = shape.vec3_or("center", s.center);
+      s.radius = shape.number_or("radius", s.radius, greater_than(0.0));
+      if (transform) {
+        const std::optional<double> scale = similarity_scale(transform->matrix);
+        if (!scale)
+          shape.child("transform")
+              .fail_expected("a similarity (uniform scale, rotation, translation) for a sphere");
+        s.center = transform->point(s.center);
+        s.radius *= *scale;
+      }
+      out.geometry = s;
+    } else {
+      TriangleMeshShape mesh;
+      if (type == "obj") {
+        mesh = read_obj(shape, scene, file_material_count);
+      } else {
+        const int material = find_material(shape.required("material"), scene, file_material_count);
+        mesh = type == "mesh" ? read_mesh(shape) : read_polygon(shape, type == "quad");
+        mesh.material = material;
+      }
+      if (transform) transform_mesh(mesh, *transform);
+      out.geometry = std::move(mesh);
+    }
+    scene.shapes.push_back(std::move(out));
+  }
+}
+
+}  // namespace candela::scene_json

@@ -1,0 +1,1 @@
+candela_add_test(local_render_test ${CMAKE_CURRENT_LIST_DIR}/local_render_test.cpp)

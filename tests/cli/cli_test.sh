@@ -1,0 +1,125 @@
+#!/usr/bin/env bash
+# CLI tests: bad input gives one clear error and exit status 1; Ctrl-C writes the image so far
+# and exits 130; renders are identical whatever the thread count.
+# Usage: cli_test.sh PATH/TO/candela TEST_NAME
+set -u
+bin=$1
+name=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# A small valid scene: a sphere on a quad, one point light.
+scene() {
+  cat > "$dir/s.json" <<JSON
+{
+  "camera": {"position": [0, 1, 5], "look_at": [0, 0.5, 0], "fov": 40, "resolution": [${W:-64}, ${H:-48}]},
+  "render": {"integrator": "${INTEGRATOR:-local}", "spp": ${SPP:-1}},
+  "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]},
+                "gold": {"type": "phong", "diffuse": [1, 0.8, 0], "specular": [1, 1, 1], "shininess": 50}},
+  "lights": [{"type": "point", "position": [2, 4, 3], "intensity": [10, 10, 10]}],
+  "shapes": [
+    {"type": "sphere", "center": [0, 0.5, 0], "radius": 0.5, "material": "${MATERIAL:-gold}"},
+    {"type": "quad", "vertices": [[-2, 0, -2], [-2, 0, 2], [2, 0, 2], [2, 0, -2]], "material": "grey"}
+  ]
+}
+JSON
+}
+
+# expect_error STATUS PATTERN... -- ARGS: runs candela ARGS, checks the exit status and that the
+# output contains every PATTERN (fixed strings).
+expect_error() {
+  local status=$1; shift
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  "$bin" "$@" > "$dir/out.txt" 2>&1
+  local got=$?
+  [ "$got" = "$status" ] || fail "exit status $got, expected $status: $(cat "$dir/out.txt")"
+  for p in "${patterns[@]}"; do
+    grep -qF -- "$p" "$dir/out.txt" || fail "output lacks '$p': $(cat "$dir/out.txt")"
+  done
+  [ "$(grep -c . "$dir/out.txt")" -le 3 ] || fail "more than one error line: $(cat "$dir/out.txt")"
+}
+
+# A scene file with one key replaced, written to $dir/bad.json.
+bad() { python3 -c "import json,sys; s=json.load(open('$dir/s.json')); exec(sys.argv[1]); json.dump(s, open('$dir/bad.json','w'))" "$1"; }
+
+case $name in
+  unknown_integrator)
+    scene
+    expect_error 1 "unknown integrator 'phtoon'" "known: local" -- render "$dir/s.json" -i phtoon -o "$dir/o.png" ;;
+  unknown_integrator_in_file)
+    INTEGRATOR=pth scene
+    expect_error 1 "s.json" "/render/integrator" "unknown integrator 'pth'" "known: local" -- render "$dir/s.json" -o "$dir/o.png" ;;
+  missing_scene)
+    expect_error 1 "$dir/nope.json" -- render "$dir/nope.json" -o "$dir/o.png" ;;
+  malformed_json)
+    printf '{\n  "camera": {\n    "fov": 40,,\n  }\n}\n' > "$dir/bad.json"
+    expect_error 1 "bad.json:3" "invalid JSON" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  unknown_key)
+    scene; bad "s['lights'][0]['postion'] = s['lights'][0].pop('position')"
+    expect_error 1 "bad.json" "/lights/0/postion" "did you mean 'position'" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  non_finite_number)
+    scene; sed 's/"radius": 0.5/"radius": 1e999/' "$dir/s.json" > "$dir/bad.json"
+    # JSON has no NaN; an overflowing literal is the way a non-finite number reaches a file.
+    expect_error 1 "bad.json:" "1e999" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  negative_radius)
+    scene; bad "s['shapes'][0]['radius'] = -1"
+    expect_error 1 "/shapes/0/radius" "-1" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  bad_cutoff)
+    scene; bad "s['lights'][0].update({'type': 'spot', 'direction': [0, -1, 0], 'cutoff': 120})"
+    expect_error 1 "/lights/0/cutoff" "120" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  unknown_material)
+    MATERIAL=gld scene
+    expect_error 1 "/shapes/0/material" "gld" "did you mean 'gold'" -- render "$dir/s.json" -o "$dir/o.png" ;;
+  missing_mesh_file)
+    scene; bad "s['shapes'].append({'type': 'obj', 'file': 'meshes/missing.obj', 'material': 'grey'})"
+    expect_error 1 "/shapes/2/file" "missing.obj" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  empty_scene)
+    scene; bad "s['shapes'] = []"
+    expect_error 1 "bad.json" "no shapes" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  wrong_length)
+    scene; bad "s['lights'][0]['position'] = [1, 2]"
+    expect_error 1 "/lights/0/position" "3" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  bad_output_format)
+    scene
+    expect_error 1 "o.tga" ".exr, .pfm, .png" -- render "$dir/s.json" -o "$dir/o.tga"
+    [ ! -e "$dir/o.tga" ] || fail "wrote a file in an unknown format" ;;
+  bad_setting)
+    scene
+    expect_error 1 "modle" "model" -- render "$dir/s.json" --set local.modle=brdf -o "$dir/o.png"
+    expect_error 1 "opengl, brdf" -- render "$dir/s.json" --set local.model=phong -o "$dir/o.png" ;;
+  settings_in_file_checked)
+    scene; bad "s['render']['local'] = {'shadow': True}"
+    expect_error 1 "/render/local/shadow" "did you mean 'shadows'" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  info)
+    scene
+    "$bin" info "$dir/s.json" > "$dir/info.txt" 2>&1 || fail "info failed: $(cat "$dir/info.txt")"
+    grep -q "shapes *2" "$dir/info.txt" || fail "$(cat "$dir/info.txt")"
+    grep -q "triangles *2" "$dir/info.txt" || fail "$(cat "$dir/info.txt")"
+    grep -q "lights *1" "$dir/info.txt" || fail "$(cat "$dir/info.txt")" ;;
+  threads_identical)
+    SPP=4 scene
+    "$bin" render "$dir/s.json" --threads 1 -q -o "$dir/t1.pfm" || fail "render failed"
+    "$bin" render "$dir/s.json" --threads 2 -q -o "$dir/t2.pfm" || fail "render failed"
+    cmp -s "$dir/t1.pfm" "$dir/t2.pfm" || fail "images differ between 1 and 2 threads" ;;
+  sigint_writes_partial_image)
+    # Large enough to run for many seconds; Ctrl-C after 1 s must stop it within a second.
+    W=1024 H=1024 SPP=4096 scene
+    "$bin" render "$dir/s.json" --threads 2 -o "$dir/partial.pfm" > "$dir/log.txt" 2>&1 &
+    pid=$!
+    sleep 1
+    kill -INT $pid
+    start=$(date +%s.%N)
+    wait $pid
+    status=$?
+    end=$(date +%s.%N)
+    [ "$status" = 130 ] || fail "exit status $status, expected 130: $(cat "$dir/log.txt")"
+    python3 -c "import sys; sys.exit(0 if $end - $start < 1.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s to stop"
+    [ -s "$dir/partial.pfm" ] || fail "no partial image written"
+    head -c 20 "$dir/partial.pfm" | head -2 | tail -1 | grep -q "1024 1024" || fail "bad PFM header"
+    grep -q "interrupted" "$dir/log.txt" || fail "no interruption message: $(cat "$dir/log.txt")" ;;
+  *) fail "unknown test $name" ;;
+esac
+echo "PASS: $name"

@@ -84,6 +84,7 @@ int run_render(const RenderOptions& o) {
 
   WriteOptions wo;
   wo.exposure = o.exposure;
+  wo.srgb = !result.display_referred;
   write_image(output, result.film->resolve(), wo);
   const uint64_t done = result.film->total_samples();
   const uint64_t total = static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;

@@ -22,8 +22,8 @@ Image decode_exr(std::string_view bytes, const std::string& name);
 std::string encode_pfm(const Image& image);
 Image decode_pfm(std::string_view bytes);
 
-// 8-bit sRGB PNG after scaling by 2^exposure (image_stb.cpp).
-std::string encode_png(const Image& image, double exposure);
+// 8-bit PNG after scaling by 2^exposure, sRGB-encoded unless `srgb` is false (image_stb.cpp).
+std::string encode_png(const Image& image, double exposure, bool srgb = true);
 // PNG or JPEG, 8 or 16 bits, decoded from sRGB to linear.
 Image decode_sdr(std::string_view bytes);
 // Radiance RGBE (.hdr), already linear.

@@ -131,7 +131,7 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
         bytes = image_format::encode_pfm(image);
         break;
       case ImageFormat::kPng:
-        bytes = image_format::encode_png(image, options.exposure);
+        bytes = image_format::encode_png(image, options.exposure, options.srgb);
         break;
     }
   } catch (const std::exception& e) {

@@ -11,6 +11,9 @@ namespace candela {
 
 struct WriteOptions {
   double exposure = 0.0;  // stops: the image is multiplied by 2^exposure before PNG encoding
+  // PNG: encode with the sRGB curve (linear radiance). False for display-referred values such as
+  // the OpenGL model's colours, which OpenGL writes to its framebuffer as they are.
+  bool srgb = true;
 };
 
 // Chooses the format from the extension; throws InputError for an unknown extension (naming

@@ -39,9 +39,10 @@ void check_stb_size(int width, int height) {
 
 // Linear value -> 8-bit sRGB code: clamp to [0, 1], encode, round to nearest. A non-finite
 // value (a NaN from a failed sample) becomes 0 rather than an arbitrary code.
-unsigned char encode_srgb8(double v) {
+unsigned char encode_srgb8(double v, bool srgb) {
   if (!std::isfinite(v)) return 0;
-  const double s = linear_to_srgb(std::clamp(v, 0.0, 1.0));
+  const double c = std::clamp(v, 0.0, 1.0);
+  const double s = srgb ? linear_to_srgb(c) : c;
   return static_cast<unsigned char>(std::floor(s * 255.0 + 0.5));
 }
 
@@ -70,12 +71,12 @@ Image to_image(const T* pixels, int width, int height, F to_linear) {
 
 }  // namespace
 
-std::string encode_png(const Image& image, double exposure) {
+std::string encode_png(const Image& image, double exposure, bool srgb) {
   check_stb_size(image.width, image.height);
   const double scale = std::exp2(exposure);
   std::vector<unsigned char> codes(image.rgb.size());
   for (size_t i = 0; i < codes.size(); ++i)
-    codes[i] = encode_srgb8(static_cast<double>(image.rgb[i]) * scale);
+    codes[i] = encode_srgb8(static_cast<double>(image.rgb[i]) * scale, srgb);
   std::string bytes;
   auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data),

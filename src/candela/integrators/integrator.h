@@ -25,6 +25,10 @@ class Integrator {
   virtual void render(Film& film, RenderControl& control) = 0;
   // Samples per pixel when neither the scene nor the command line says.
   virtual int default_spp() const { return 1; }
+  // True if the film holds display colours (the OpenGL model: clamped [0,1] values that OpenGL
+  // writes to its framebuffer as they are) rather than linear radiance; PNG output then skips
+  // the sRGB curve. Valid after prepare().
+  virtual bool display_referred() const { return false; }
 };
 
 struct IntegratorInfo {

@@ -32,6 +32,9 @@ class LocalIntegrator : public Integrator {
  public:
   void prepare(const Scene& scene) override;
   void render(Film& film, RenderControl& control) override;
+  bool display_referred() const override {
+    return settings_.model == LocalSettings::Model::kOpenGL;
+  }
 
   // Radiance (brdf model) or OpenGL colour (opengl model) seen along a camera ray. Public so
   // that tests can evaluate single rays.

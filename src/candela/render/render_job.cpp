@@ -35,6 +35,7 @@ RenderResult render_scene(const Scene& scene, RenderControl& control) {
   result.prepare_s = std::chrono::duration<double>(t1 - t0).count();
   result.render_s = std::chrono::duration<double>(t2 - t1).count();
   result.interrupted = control.cancel.load();
+  result.display_referred = integrator->display_referred();
   return result;
 }
 

@@ -18,6 +18,7 @@ struct RenderResult {
   std::string integrator;
   int spp = 0;               // the budget asked for
   bool interrupted = false;  // cancelled before the budget was met
+  bool display_referred = false;  // see Integrator::display_referred
   double prepare_s = 0.0;
   double render_s = 0.0;
 };

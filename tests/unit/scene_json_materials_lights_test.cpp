@@ -8,14 +8,19 @@
 namespace candela::test {
 namespace {
 
-J with_material(const std::string& json) { return with("/materials/m", json); }
-const Material& material_m(const Scene& s) { return s.materials.at(1); }  // after "white"
+J with_material(const std::string& json) {
+  return with("/materials/m", json);
+}
+const Material& material_m(const Scene& s) {
+  return s.materials.at(1);
+}  // after "white"
 
 // --- materials ---------------------------------------------------------------------------------
 TEST(SceneJsonMaterials, EveryTypeWithDefaults) {
   const Scene s = load(with("/materials", R"({"d": {"type": "diffuse"}, "p": {"type": "phong"},
     "m": {"type": "mirror"}, "g": {"type": "dielectric"}, "c": {"type": "conductor"},
-    "r": {"type": "rough"}})", with("/shapes/0/material", "\"d\"")));
+    "r": {"type": "rough"}})",
+                            with("/shapes/0/material", "\"d\"")));
   ASSERT_EQ(s.materials.size(), 6u);
   EXPECT_EQ(s.materials[0].name, "d");  // file order
   EXPECT_EQ(std::get<DiffuseMaterial>(s.materials[0].model).albedo, Color(0.8));
@@ -60,9 +65,10 @@ TEST(SceneJsonMaterials, Type) {
   EXPECT_EQ(error_of(with_material(R"({"albedo": [1, 1, 1]})")),
             "scene.json: /materials/m: missing required key 'type'; valid types: diffuse, phong, "
             "mirror, dielectric, conductor, rough");
-  EXPECT_EQ(error_of(with_material(R"({"type": "difuse"})")),
-            "scene.json: /materials/m/type: unknown material type 'difuse'; did you mean "
-            "'diffuse'? valid material types: diffuse, phong, mirror, dielectric, conductor, rough");
+  EXPECT_EQ(
+      error_of(with_material(R"({"type": "difuse"})")),
+      "scene.json: /materials/m/type: unknown material type 'difuse'; did you mean "
+      "'diffuse'? valid material types: diffuse, phong, mirror, dielectric, conductor, rough");
   EXPECT_EQ(error_of(with("/materials", "[]")),
             "scene.json: /materials: expected an object of material name -> material, found []");
   EXPECT_TRUE(contains(error_of(with_material("3")), "/materials/m: expected a material"));
@@ -101,16 +107,20 @@ TEST(SceneJsonMaterials, Values) {
 
 TEST(SceneJsonMaterials, ReflectanceAboveOneWarns) {
   Scene s;
-  const std::string log = warnings_of(with_material(R"({"type": "diffuse", "albedo": [1.5, 0.5, 0.5]})"), &s);
-  EXPECT_TRUE(contains(log, "warning: scene.json: /materials/m/albedo: albedo [1.5,0.5,0.5] is "
-                            "above 1"));
+  const std::string log =
+      warnings_of(with_material(R"({"type": "diffuse", "albedo": [1.5, 0.5, 0.5]})"), &s);
+  EXPECT_TRUE(contains(log,
+                       "warning: scene.json: /materials/m/albedo: albedo [1.5,0.5,0.5] is "
+                       "above 1"));
   EXPECT_EQ(std::get<DiffuseMaterial>(material_m(s).model).albedo, Color(1.5, 0.5, 0.5));
-  EXPECT_TRUE(contains(warnings_of(with_material(R"({"type": "mirror", "reflectance": [2, 1, 1]})")),
-                       "/materials/m/reflectance: reflectance [2,1,1] is above 1"));
+  EXPECT_TRUE(
+      contains(warnings_of(with_material(R"({"type": "mirror", "reflectance": [2, 1, 1]})")),
+               "/materials/m/reflectance: reflectance [2,1,1] is above 1"));
 }
 
 TEST(SceneJsonMaterials, ConductorPresetsAndEtaK) {
-  const Scene s = load(with_material(R"({"type": "conductor", "preset": "gold", "roughness": 0.2})"));
+  const Scene s =
+      load(with_material(R"({"type": "conductor", "preset": "gold", "roughness": 0.2})"));
   const auto& c = std::get<ConductorMaterial>(material_m(s).model);
   EXPECT_EQ(c.preset, "gold");
   EXPECT_EQ(c.eta, find_conductor_preset("gold")->eta);
@@ -147,10 +157,13 @@ TEST(ConductorPresets, RequiredMetalsExist) {
 }
 
 // --- lights ------------------------------------------------------------------------------------
-J with_light(const std::string& json) { return with("/lights", "[" + json + "]"); }
+J with_light(const std::string& json) {
+  return with("/lights", "[" + json + "]");
+}
 
 TEST(SceneJsonLights, PointDefaultsAndKeys) {
-  const Scene s = load(with_light(R"({"type": "point", "position": [1, 2, 3], "intensity": [2, 2, 2]})"));
+  const Scene s =
+      load(with_light(R"({"type": "point", "position": [1, 2, 3], "intensity": [2, 2, 2]})"));
   const auto& l = std::get<PointLight>(s.lights.at(0));
   EXPECT_EQ(l.position, Vec3(1, 2, 3));
   EXPECT_EQ(l.specular, Color(2.0));  // default = intensity
@@ -187,15 +200,18 @@ TEST(SceneJsonLights, PositionAndDirectionAreRequired) {
 }
 
 TEST(SceneJsonLights, Attenuation) {
-  EXPECT_EQ(error_of(with_light(R"({"type": "point", "position": [0, 0, 0], "attenuation": [0, 0, 0]})")),
-            "scene.json: /lights/0/attenuation: expected [a, b, c] not all 0 (attenuation 1/(a + "
-            "b d + c d^2)), found [0,0,0]");
-  EXPECT_EQ(error_of(with_light(R"({"type": "point", "position": [0, 0, 0], "attenuation": [-1, 0, 1]})")),
+  EXPECT_EQ(
+      error_of(with_light(R"({"type": "point", "position": [0, 0, 0], "attenuation": [0, 0, 0]})")),
+      "scene.json: /lights/0/attenuation: expected [a, b, c] not all 0 (attenuation 1/(a + "
+      "b d + c d^2)), found [0,0,0]");
+  EXPECT_EQ(error_of(with_light(
+                R"({"type": "point", "position": [0, 0, 0], "attenuation": [-1, 0, 1]})")),
             "scene.json: /lights/0/attenuation/0: expected a number >= 0, found -1");
 }
 
 TEST(SceneJsonLights, Spot) {
-  const Scene s = load(with_light(R"({"type": "spot", "position": [0, 5, 0], "direction": [0, -2, 0],
+  const Scene s =
+      load(with_light(R"({"type": "spot", "position": [0, 5, 0], "direction": [0, -2, 0],
     "cutoff": 90, "exponent": 2, "attenuation": [1, 0.5, 0]})"));
   const auto& l = std::get<SpotLight>(s.lights.at(0));
   EXPECT_EQ(l.direction, Vec3(0, -1, 0));  // normalised
@@ -212,8 +228,9 @@ TEST(SceneJsonLights, Spot) {
   EXPECT_EQ(load(with_light(spot + R"("cutoff": 180})")).lights.size(), 1u);
   EXPECT_EQ(error_of(with_light(spot + R"("exponent": -1})")),
             "scene.json: /lights/0/exponent: expected a number >= 0, found -1");
-  EXPECT_EQ(error_of(with_light(R"({"type": "spot", "position": [0, 5, 0], "direction": [0, 0, 0]})")),
-            "scene.json: /lights/0/direction: expected a non-zero direction, found [0,0,0]");
+  EXPECT_EQ(
+      error_of(with_light(R"({"type": "spot", "position": [0, 5, 0], "direction": [0, 0, 0]})")),
+      "scene.json: /lights/0/direction: expected a non-zero direction, found [0,0,0]");
 }
 
 TEST(SceneJsonLights, Directional) {
@@ -223,7 +240,8 @@ TEST(SceneJsonLights, Directional) {
   EXPECT_EQ(l.direction, Vec3(0, 0, -1));
   EXPECT_EQ(l.specular, Color(0.0));
   EXPECT_TRUE(contains(error_of(with_light(R"({"type": "directional", "direction": [0, 0, -1],
-    "attenuation": [1, 0, 0]})")), "/lights/0/attenuation: unknown key"));
+    "attenuation": [1, 0, 0]})")),
+                       "/lights/0/attenuation: unknown key"));
 }
 
 TEST(SceneJsonLights, Environment) {
@@ -238,7 +256,8 @@ TEST(SceneJsonLights, Environment) {
   EXPECT_EQ(std::get<EnvironmentLight>(s.lights.at(0)).file, image);  // absolute
   EXPECT_TRUE(std::filesystem::path(std::get<EnvironmentLight>(s.lights.at(0)).file).is_absolute());
   EXPECT_EQ(error_of(with_light(R"({"type": "environment", "file": "sky/nope.exr"})"), scene_path),
-            scene_path + ": /lights/0/file: environment image 'sky/nope.exr' not found (resolved to " +
+            scene_path +
+                ": /lights/0/file: environment image 'sky/nope.exr' not found (resolved to " +
                 (dir.path() / "sky/nope.exr").string() + ")");
 }
 

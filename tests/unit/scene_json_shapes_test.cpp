@@ -8,7 +8,9 @@
 namespace candela::test {
 namespace {
 
-J with_shape(const std::string& json) { return with("/shapes/0", json); }
+J with_shape(const std::string& json) {
+  return with("/shapes/0", json);
+}
 const TriangleMeshShape& mesh0(const Scene& s) {
   return std::get<TriangleMeshShape>(s.shapes.at(0).geometry);
 }
@@ -21,7 +23,8 @@ TEST(SceneJsonShapes, TypeAndKeys) {
   EXPECT_EQ(error_of(with_shape(R"({"type": "sphre", "material": "white"})")),
             "scene.json: /shapes/0/type: unknown shape type 'sphre'; did you mean 'sphere'? valid "
             "shape types: sphere, quad, polygon, mesh, obj");
-  EXPECT_EQ(error_of(with_shape(R"({"type": "sphere", "radius": 1, "vertices": [], "material": "white"})")),
+  EXPECT_EQ(error_of(with_shape(
+                R"({"type": "sphere", "radius": 1, "vertices": [], "material": "white"})")),
             "scene.json: /shapes/0/vertices: unknown key; valid keys: type, center, radius, "
             "material, transform");
   EXPECT_EQ(error_of(with("/shapes", "{}")),
@@ -43,7 +46,8 @@ TEST(SceneJsonShapes, Sphere) {
   EXPECT_EQ(error_of(with("/shapes/0/radius", "0")),
             "scene.json: /shapes/0/radius: expected a number > 0, found 0");
   const Scene s = load(with("/shapes/0/transform", R"({"scale": 2, "rotate": [1, 0, 0, 40],
-    "translate": [1, 2, 3]})", with("/shapes/0/center", "[0, 0, 1]")));
+    "translate": [1, 2, 3]})",
+                            with("/shapes/0/center", "[0, 0, 1]")));
   const auto& sphere = std::get<SphereShape>(s.shapes.at(0).geometry);
   EXPECT_NEAR(sphere.radius, 2.0, 1e-12);
   // Center (0, 0, 1) scaled to (0, 0, 2), rotated 40 degrees about +x: (0, -2 sin 40, 2 cos 40).
@@ -59,7 +63,8 @@ TEST(SceneJsonShapes, Sphere) {
 }
 
 TEST(SceneJsonShapes, QuadIsTwoTriangles) {
-  const Scene s = load(with_shape(R"({"type": "quad", "vertices": [[0,0,0], [2,0,0], [2,1,0], [0,1,0]],
+  const Scene s =
+      load(with_shape(R"({"type": "quad", "vertices": [[0,0,0], [2,0,0], [2,1,0], [0,1,0]],
     "material": "white"})"));
   const auto& m = mesh0(s);
   ASSERT_EQ(m.triangles.size(), 2u);
@@ -82,12 +87,15 @@ TEST(SceneJsonShapes, QuadErrors) {
                        "scene.json: /shapes/0/vertices: the quad is not convex or crosses itself"));
   // The same dart starting at its reflex vertex: both halves are inside, area 1.5.
   const Scene dart = load(quad("[[0.5,1,0], [0,0,0], [2,1,0], [0,2,0]]"));
-  EXPECT_NEAR((glm::length(face_normal(mesh0(dart), 0)) + glm::length(face_normal(mesh0(dart), 1))) / 2,
-              1.5, 1e-12);
-  EXPECT_TRUE(contains(error_of(quad("[[0,0,0], [1,0,0], [2,0,0], [0,1,0]]")),
-                       "scene.json: /shapes/0/vertices: the quad's triangle (0, 1, 2) has zero area"));
-  EXPECT_EQ(error_of(quad("[[0,0,0], [1,0,0], [1,1,0], [0,1]]")),
-            "scene.json: /shapes/0/vertices/3: expected an array of 3 numbers, found an array of 2");
+  EXPECT_NEAR(
+      (glm::length(face_normal(mesh0(dart), 0)) + glm::length(face_normal(mesh0(dart), 1))) / 2,
+      1.5, 1e-12);
+  EXPECT_TRUE(
+      contains(error_of(quad("[[0,0,0], [1,0,0], [2,0,0], [0,1,0]]")),
+               "scene.json: /shapes/0/vertices: the quad's triangle (0, 1, 2) has zero area"));
+  EXPECT_EQ(
+      error_of(quad("[[0,0,0], [1,0,0], [1,1,0], [0,1]]")),
+      "scene.json: /shapes/0/vertices/3: expected an array of 3 numbers, found an array of 2");
 }
 
 TEST(SceneJsonShapes, Polygon) {
@@ -104,11 +112,13 @@ TEST(SceneJsonShapes, Polygon) {
     area += glm::length(face_normal(m, t)) / 2.0;
   }
   EXPECT_NEAR(area, 3.0, 1e-12);
-  EXPECT_EQ(error_of(polygon("[[0,0,0], [1,0,0]]")),
-            "scene.json: /shapes/0/vertices: expected an array of at least 3 points, found an array "
-            "of 2");
-  EXPECT_EQ(error_of(polygon("[[0,0,0], [2,2,0], [2,0,0], [0,1,0]]")),
-            "scene.json: /shapes/0/vertices: the polygon is not simple: edges 0-1 and 2-3 intersect");
+  EXPECT_EQ(
+      error_of(polygon("[[0,0,0], [1,0,0]]")),
+      "scene.json: /shapes/0/vertices: expected an array of at least 3 points, found an array "
+      "of 2");
+  EXPECT_EQ(
+      error_of(polygon("[[0,0,0], [2,2,0], [2,0,0], [0,1,0]]")),
+      "scene.json: /shapes/0/vertices: the polygon is not simple: edges 0-1 and 2-3 intersect");
   EXPECT_TRUE(contains(error_of(polygon("[[0,0,0], [1,0,0], [2,0,0]]")),
                        "scene.json: /shapes/0/vertices: the polygon has zero area"));
 }
@@ -124,14 +134,16 @@ TEST(SceneJsonShapes, MeshWithNormalsAndUvs) {
 }
 
 TEST(SceneJsonShapes, MeshErrors) {
-  const std::string head = R"({"type": "mesh", "material": "white", "positions": [[0,0,0], [1,0,0], [0,1,0]], )";
+  const std::string head =
+      R"({"type": "mesh", "material": "white", "positions": [[0,0,0], [1,0,0], [0,1,0]], )";
   const auto mesh = [&](const std::string& rest) { return with_shape(head + rest + "}"); };
   EXPECT_EQ(error_of(mesh(R"("indices": [[0, 1, 3]])")),
             "scene.json: /shapes/0/indices/0/2: expected an integer in [0, 2], found 3");
   EXPECT_EQ(error_of(mesh(R"("indices": [[0, 1, -1]])")),
             "scene.json: /shapes/0/indices/0/2: expected an integer in [0, 2], found -1");
-  EXPECT_EQ(error_of(mesh(R"("indices": [[0, 1, 2, 0]])")),
-            "scene.json: /shapes/0/indices/0: expected an array of 3 integers, found an array of 4");
+  EXPECT_EQ(
+      error_of(mesh(R"("indices": [[0, 1, 2, 0]])")),
+      "scene.json: /shapes/0/indices/0: expected an array of 3 integers, found an array of 4");
   EXPECT_EQ(error_of(mesh(R"("indices": [0, 1, 2])")),
             "scene.json: /shapes/0/indices/0: expected an array of 3 integers, found 0");
   EXPECT_EQ(error_of(mesh(R"("indices": [[0, 1, 2]], "normals": [[0,0,1], [0,0,1]])")),
@@ -146,14 +158,17 @@ TEST(SceneJsonShapes, MeshErrors) {
             "scene.json: /shapes/0/uvs/2: expected an array of 2 numbers, found an array of 3");
   EXPECT_EQ(error_of(mesh(R"("indices": [[0, 0, 1]])")),
             "scene.json: /shapes/0/indices: every triangle has zero area");
-  EXPECT_EQ(error_of(with_shape(R"({"type": "mesh", "material": "white", "indices": [[0, 1, 2]]})")),
-            "scene.json: /shapes/0: missing required key 'positions'");
+  EXPECT_EQ(
+      error_of(with_shape(R"({"type": "mesh", "material": "white", "indices": [[0, 1, 2]]})")),
+      "scene.json: /shapes/0: missing required key 'positions'");
 }
 
 TEST(SceneJsonShapes, DegenerateMeshTrianglesAreDroppedWithOneWarning) {
   Scene s;
   const std::string log = warnings_of(with_shape(R"({"type": "mesh", "material": "white",
-    "positions": [[0,0,0], [1,0,0], [0,1,0], [2,0,0]], "indices": [[0, 1, 2], [0, 1, 3], [1, 3, 0]]})"), &s);
+    "positions": [[0,0,0], [1,0,0], [0,1,0], [2,0,0]],
+    "indices": [[0, 1, 2], [0, 1, 3], [1, 3, 0]]})"),
+                                      &s);
   EXPECT_TRUE(contains(log, "scene.json: /shapes/0: dropped 2 of 3 triangles with zero area"));
   EXPECT_EQ(mesh0(s).triangles.size(), 1u);
 }
@@ -164,7 +179,8 @@ TEST(SceneJsonShapes, TransformOfAMesh) {
     "vertices": [[0,0,0], [1,0,0], [1,1,0], [0,1,0]],
     "transform": {"scale": [2, 1, 1], "rotate": [0, 0, 1, 90], "translate": [0, 0, 5]}})"));
   const auto& m = mesh0(s);
-  EXPECT_NEAR(glm::length(m.positions[1] - Vec3(0, 2, 5)), 0.0, 1e-12);  // (1,0,0)->(2,0,0)->(0,2,0)
+  EXPECT_NEAR(glm::length(m.positions[1] - Vec3(0, 2, 5)), 0.0,
+              1e-12);  // (1,0,0)->(2,0,0)->(0,2,0)
   EXPECT_NEAR(glm::length(m.positions[2] - Vec3(-1, 2, 5)), 0.0, 1e-12);
 }
 
@@ -209,11 +225,11 @@ TEST(SceneJsonShapes, TransformErrors) {
 TEST(SceneJsonObj, MissingFileNamesTheResolvedPath) {
   TempDir dir;
   const std::string scene = (dir.path() / "scene.json").string();
-  EXPECT_EQ(error_of(with_shape(R"({"type": "obj", "file": "meshes/nope.obj", "material": "white"})"),
-                     scene),
-            scene + ": /shapes/0/file: OBJ file not found: " +
-                (dir.path() / "meshes/nope.obj").string() +
-                " (\"meshes/nope.obj\" relative to the scene file's folder)");
+  EXPECT_EQ(
+      error_of(with_shape(R"({"type": "obj", "file": "meshes/nope.obj", "material": "white"})"),
+               scene),
+      scene + ": /shapes/0/file: OBJ file not found: " + (dir.path() / "meshes/nope.obj").string() +
+          " (\"meshes/nope.obj\" relative to the scene file's folder)");
 }
 
 // A quad face with normals and uvs, a concave hexagon, and triangles for three MTL materials.
@@ -291,7 +307,8 @@ TEST(SceneJsonObj, SceneMaterialOverridesMtl) {
   dir.write("thing.mtl", kMtl);
   const std::string scene = (dir.path() / "scene.json").string();
   ::testing::internal::CaptureStderr();
-  const Scene s = load(with_shape(R"({"type": "obj", "file": "thing.obj", "material": "white"})"), scene);
+  const Scene s =
+      load(with_shape(R"({"type": "obj", "file": "thing.obj", "material": "white"})"), scene);
   ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(s.materials.size(), 1u);
   EXPECT_TRUE(mesh0(s).face_materials.empty());
@@ -299,7 +316,8 @@ TEST(SceneJsonObj, SceneMaterialOverridesMtl) {
   // A material the file defines as "<stem>/<name>" replaces that MTL material; a second shape
   // of the same OBJ reuses the materials the first one added.
   J two = with("/materials/thing~1red", R"({"type": "mirror"})");
-  two["shapes"] = J::parse(R"([{"type": "obj", "file": "thing.obj"}, {"type": "obj", "file": "thing.obj"}])");
+  two["shapes"] =
+      J::parse(R"([{"type": "obj", "file": "thing.obj"}, {"type": "obj", "file": "thing.obj"}])");
   ::testing::internal::CaptureStderr();
   const Scene t = load(two, scene);
   ::testing::internal::GetCapturedStderr();
@@ -344,14 +362,17 @@ f 1/1/1 2/1/1 3/1/1 4/1/1 5/1/1 6/1/1
 
 TEST(ObjImporter, DegenerateFacesAreCounted) {
   TempDir dir;
-  const std::string path = dir.write("d.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
+  const std::string path =
+      dir.write("d.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 2 4\n");
   const ObjMesh obj = load_obj(path);
   EXPECT_EQ(obj.mesh.triangles.size(), 1u);
   EXPECT_EQ(obj.dropped_faces, 1);
   Scene s;
-  const std::string log = warnings_of(with_shape(R"({"type": "obj", "file": "d.obj", "material": "white"})"),
-                                      &s, (dir.path() / "scene.json").string());
-  EXPECT_TRUE(contains(log, "/shapes/0: dropped 1 faces of " + path + " with zero area or not simple"));
+  const std::string log =
+      warnings_of(with_shape(R"({"type": "obj", "file": "d.obj", "material": "white"})"), &s,
+                  (dir.path() / "scene.json").string());
+  EXPECT_TRUE(
+      contains(log, "/shapes/0: dropped 1 faces of " + path + " with zero area or not simple"));
 }
 
 }  // namespace

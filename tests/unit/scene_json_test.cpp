@@ -25,32 +25,34 @@ TEST(SceneJson, BaseSceneLoads) {
 
 // --- the document ------------------------------------------------------------------------------
 TEST(SceneJson, SyntaxErrorHasLineAndColumn) {
-  EXPECT_TRUE(contains(error_of("{\n  \"camera\": {,\n}"),
+  EXPECT_TRUE(contains(error_of_text("{\n  \"camera\": {,\n}"),
                        "scene.json:2:14: invalid JSON: syntax error while parsing object key"));
-  EXPECT_TRUE(contains(error_of(""), "scene.json:1:1: invalid JSON: "));
+  EXPECT_TRUE(contains(error_of_text(""), "scene.json:1:1: invalid JSON: "));
 }
 
 TEST(SceneJson, NumberOverflowIsRejectedWithItsPosition) {
   // nlohmann would turn 1e999 into inf; no number in a scene may be non-finite.
-  EXPECT_EQ(error_of(R"({"camera": 1e999})"),
+  EXPECT_EQ(error_of_text(R"({"camera": 1e999})"),
             "scene.json:1:12: invalid JSON: number overflow parsing '1e999'");
 }
 
 TEST(SceneJson, DuplicateKeyIsAnError) {
   const std::string text = R"({"camera": {"position": [0,0,5], "look_at": [0,0,0]},
     "materials": {"glass": {"type": "dielectric", "ior": 1.5, "ior": 1.3}}})";
-  EXPECT_TRUE(contains(error_of(text), "scene.json: /materials/glass/ior: duplicate key"));
+  EXPECT_TRUE(contains(error_of_text(text), "scene.json: /materials/glass/ior: duplicate key"));
 }
 
 TEST(SceneJson, TopLevelMustBeAnObject) {
-  EXPECT_EQ(error_of("[1, 2]"), "scene.json: expected a JSON object at the top level, found [1,2]");
+  EXPECT_EQ(error_of_text("[1, 2]"),
+            "scene.json: expected a JSON object at the top level, found [1,2]");
 }
 
 TEST(SceneJson, UnknownTopLevelKeySuggests) {
   J s = base_scene();
   s["shape"] = J::array();
-  EXPECT_EQ(error_of(s), "scene.json: /shape: unknown key; did you mean 'shapes'? valid keys: "
-                         "camera, render, ambient, materials, lights, shapes");
+  EXPECT_EQ(error_of(s),
+            "scene.json: /shape: unknown key; did you mean 'shapes'? valid keys: "
+            "camera, render, ambient, materials, lights, shapes");
 }
 
 TEST(SceneJson, CameraIsRequired) {
@@ -106,9 +108,10 @@ TEST(SceneJsonCamera, Orthographic) {
   EXPECT_EQ(c.type, CameraDesc::Type::kOrthographic);
   EXPECT_EQ(c.ortho_height, 4.0);
   s["/camera/fov"_json_pointer] = 40;
-  EXPECT_TRUE(contains(error_of(s), "scene.json: /camera/fov: unknown key; valid keys: type, "
-                                    "position, look_at, up, resolution, height"));
-  EXPECT_EQ(error_of(with("/camera/height", "0", s)),
+  EXPECT_TRUE(contains(error_of(s),
+                       "scene.json: /camera/fov: unknown key; valid keys: type, "
+                       "position, look_at, up, resolution, height"));
+  EXPECT_EQ(error_of(with("/camera/height", "0", without("/camera/fov", s))),
             "scene.json: /camera/height: expected a number > 0, found 0");
 }
 
@@ -182,7 +185,8 @@ TEST(SceneJsonCamera, UnknownKeySuggests) {
 // --- render ------------------------------------------------------------------------------------
 TEST(SceneJsonRender, CommonKeys) {
   const RenderSettings r = load(with("/render", R"({"integrator": "phtoon", "spp": 64,
-    "time": 2.5, "max_depth": -1, "seed": 12345678901234})")).render;
+    "time": 2.5, "max_depth": -1, "seed": 12345678901234})"))
+                               .render;
   EXPECT_EQ(r.integrator, "phtoon");  // not checked here: the command line may override it
   EXPECT_EQ(r.integrator_pointer, "/render/integrator");
   EXPECT_EQ(r.spp, 64);
@@ -214,9 +218,11 @@ TEST(SceneJsonRender, BadCommonValues) {
 
 TEST(SceneJsonRender, UnknownKeySuggestsCommonKeysAndIntegrators) {
   const std::string message = error_of(with("/render", R"({"sp": 4})"));
-  EXPECT_TRUE(contains(message, "scene.json: /render/sp: unknown key; did you mean 'spp'? valid "
-                                "keys: integrator, spp, time, max_depth, seed"));
-  for (const IntegratorInfo& info : integrator_registry()) EXPECT_TRUE(contains(message, info.name));
+  EXPECT_TRUE(contains(message,
+                       "scene.json: /render/sp: unknown key; did you mean 'spp'? valid "
+                       "keys: integrator, spp, time, max_depth, seed"));
+  for (const IntegratorInfo& info : integrator_registry())
+    EXPECT_TRUE(contains(message, info.name));
   if (integrator_registry().empty()) return;
   std::string typo = integrator_registry()[0].name;
   std::swap(typo[1], typo[2]);
@@ -300,7 +306,8 @@ TEST(SceneJsonConformance, EveryKeyLoads) {
   EXPECT_EQ(s.render.spp, 1);
   EXPECT_EQ(s.render.max_depth, 6);
   EXPECT_EQ(s.render.seed, 7u);
-  EXPECT_EQ(std::get<std::string>(s.render.per_integrator.at("local").values.at("model")), "opengl");
+  EXPECT_EQ(std::get<std::string>(s.render.per_integrator.at("local").values.at("model")),
+            "opengl");
   ASSERT_EQ(s.materials.size(), 6u);
   EXPECT_EQ(s.materials[5].name, "glow");
   EXPECT_TRUE(s.materials[5].two_sided);

@@ -48,7 +48,7 @@ inline Scene load(const J& scene, const std::string& path = "scene.json") {
 }
 
 // The InputError message of loading `text`; a test failure if it loads.
-inline std::string error_of(const std::string& text, const std::string& path = "scene.json") {
+inline std::string error_of_text(const std::string& text, const std::string& path = "scene.json") {
   try {
     load_scene_from_string(text, path);
   } catch (const InputError& e) {
@@ -58,7 +58,7 @@ inline std::string error_of(const std::string& text, const std::string& path = "
   return "";
 }
 inline std::string error_of(const J& scene, const std::string& path = "scene.json") {
-  return error_of(scene.dump(), path);
+  return error_of_text(scene.dump(), path);
 }
 
 // What a load writes to stderr (warnings), with the scene it returns.

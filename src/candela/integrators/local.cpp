@@ -43,19 +43,14 @@ void LocalIntegrator::prepare(const Scene& scene) {
   accel_ = std::make_unique<Accel>(scene);
   camera_ = std::make_unique<Camera>(scene.camera);
   lights_ = make_local_lights(scene);
-  for (const Light& light : scene.lights)
-    if (const auto* env = std::get_if<EnvironmentLight>(&light)) {
-      if (env->file.empty()) background_ += env->radiance;
-      else log_warning("local: the environment image '{}' is not shown by local illumination; "
-                       "rays that escape see black", env->file);
-    }
+  environment_ = Environment(scene);
   if (settings_.model == LocalSettings::Model::kBrdf && !is_black(scene.ambient))
     log_info("local: model brdf ignores the ambient term");
 }
 
 Color LocalIntegrator::shade(const Ray& ray, const std::optional<Hit>& hit,
                              uint64_t* rays_traced) const {
-  if (!hit) return background_;
+  if (!hit) return environment_.radiance(ray.direction);
   const Material& material = scene_->materials[hit->material];
   const bool brdf = settings_.model == LocalSettings::Model::kBrdf;
   // Two-sided lighting: a back face is shaded with the normal negated (spec section 2.14.1).

@@ -12,6 +12,7 @@
 #include "candela/camera/camera.h"
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
+#include "candela/lights/environment.h"
 #include "candela/lights/local_lights.h"
 
 namespace candela {
@@ -46,7 +47,7 @@ class LocalIntegrator : public Integrator {
   std::unique_ptr<Accel> accel_;
   std::unique_ptr<Camera> camera_;
   std::vector<LocalLight> lights_;
-  Color background_{0.0};
+  Environment environment_;
 };
 
 }  // namespace candela

@@ -1,3 +1,4 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/local_lights.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/environment.cpp
 )

@@ -167,15 +167,20 @@ std::string child_pointer(std::string_view pointer, std::string_view key) {
   std::string p(pointer);
   p += '/';
   for (char c : key) {
-    if (c == '~') p += "~0";
-    else if (c == '/') p += "~1";
-    else p += c;
+    if (c == '~')
+      p += "~0";
+    else if (c == '/')
+      p += "~1";
+    else
+      p += c;
   }
   return p;
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  auto lower = [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); };
+  auto lower = [](char c) {
+    return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  };
   const std::size_t n = a.size(), m = b.size();
   // Optimal string alignment (Damerau 1964; Wagner & Fischer 1974 dynamic programme).
   std::vector<std::vector<std::size_t>> d(n + 1, std::vector<std::size_t>(m + 1));
@@ -185,7 +190,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     for (std::size_t j = 1; j <= m; ++j) {
       const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
@@ -199,7 +205,7 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   std::size_t best_distance = budget + 1;
   for (const std::string& c : candidates) {
     const std::size_t d = edit_distance(word, c);
-    if (d < best_distance && d < std::max(word.size(), std::size_t{2})) {
+    if (d < best_distance && d < word.size()) {  // not a replacement of the whole word
       best = c;
       best_distance = d;
     }
@@ -242,9 +248,9 @@ void Node::check_keys(const std::vector<std::string>& valid) const {
   expect_object();
   for (auto it = json().begin(); it != json().end(); ++it) {
     if (std::find(valid.begin(), valid.end(), it.key()) != valid.end()) continue;
-    throw InputError(located(context(), child_pointer(pointer_, it.key()),
-                             fmt::format("unknown key; {}valid keys: {}",
-                                         did_you_mean(it.key(), valid), join(valid))));
+    throw InputError(located(
+        context(), child_pointer(pointer_, it.key()),
+        fmt::format("unknown key; {}valid keys: {}", did_you_mean(it.key(), valid), join(valid))));
   }
 }
 
@@ -287,9 +293,11 @@ double Node::number(const Range& range) const {
 }
 
 int64_t Node::integer(int64_t lo, int64_t hi) const {
-  constexpr int64_t kMax = std::numeric_limits<int64_t>::max();
-  const std::string usual =
-      hi == kMax ? fmt::format("an integer >= {}", lo) : fmt::format("an integer in [{}, {}]", lo, hi);
+  // An upper bound of 2^31 - 1 or more only guards the integer type: it is named only to a value
+  // above it, and otherwise the message reads "an integer >= 1".
+  const bool type_limit = hi >= std::numeric_limits<int32_t>::max();
+  const std::string usual = type_limit ? fmt::format("an integer >= {}", lo)
+                                       : fmt::format("an integer in [{}, {}]", lo, hi);
   const std::string full = fmt::format("an integer in [{}, {}]", lo, hi);
   const Json& v = json();
   if (v.is_number_unsigned()) {

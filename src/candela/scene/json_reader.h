@@ -25,8 +25,8 @@ namespace candela::scene_json {
 using Json = nlohmann::ordered_json;
 
 struct FileContext {
-  std::string file;               // the scene path as the user gave it (used in messages)
-  std::filesystem::path folder;   // absolute folder of the scene file, for relative file names
+  std::string file;              // the scene path as the user gave it (used in messages)
+  std::filesystem::path folder;  // absolute folder of the scene file, for relative file names
 };
 
 // Parses JSON text. Syntax errors, numbers that overflow a double (1e999) and duplicate keys
@@ -42,11 +42,21 @@ struct Range {
   bool contains(double v) const;
   std::string describe(std::string_view noun = "a number") const;
 };
-inline Range any_number() { return {}; }
-inline Range at_least(double lo) { return {lo, kInfinity, false, false}; }
-inline Range greater_than(double lo) { return {lo, kInfinity, true, false}; }
-inline Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-inline Range open(double lo, double hi) { return {lo, hi, true, true}; }
+inline Range any_number() {
+  return {};
+}
+inline Range at_least(double lo) {
+  return {lo, kInfinity, false, false};
+}
+inline Range greater_than(double lo) {
+  return {lo, kInfinity, true, false};
+}
+inline Range closed(double lo, double hi) {
+  return {lo, hi, false, false};
+}
+inline Range open(double lo, double hi) {
+  return {lo, hi, true, true};
+}
 
 class Node {
  public:
@@ -58,20 +68,21 @@ class Node {
   const FileContext& context() const { return *context_; }
 
   // --- structure -----------------------------------------------------------------------------
-  void expect_object() const;                        // "expected an object, found ..."
+  void expect_object() const;                             // "expected an object, found ..."
   std::size_t expect_array(std::string_view what) const;  // returns the size
   // Every key of this object must be in `valid`, else "unknown key; did you mean ...".
   void check_keys(const std::vector<std::string>& valid) const;
   bool has(std::string_view key) const;
-  Node child(std::string_view key) const;            // the key must exist
-  Node required(std::string_view key) const;         // "missing required key 'key'"
+  Node child(std::string_view key) const;     // the key must exist
+  Node required(std::string_view key) const;  // "missing required key 'key'"
   std::optional<Node> optional(std::string_view key) const;
-  Node at(std::size_t index) const;                  // array element
+  Node at(std::size_t index) const;  // array element
   std::vector<std::string> keys() const;
 
   // --- values (this node) --------------------------------------------------------------------
-  double number(const Range& range = {}) const;      // finite, in range
-  // An integer in [lo, hi]; an integral float such as 4.0 is accepted.
+  double number(const Range& range = {}) const;  // finite, in range
+  // An integer in [lo, hi]; an integral float such as 4.0 is accepted. A `hi` of 2^31 - 1 or more
+  // is taken as the limit of the type and shown only to values above it.
   int64_t integer(int64_t lo, int64_t hi = std::numeric_limits<int64_t>::max()) const;
   bool boolean() const;
   std::string string() const;

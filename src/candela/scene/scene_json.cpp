@@ -38,8 +38,10 @@ void read_camera(const Node& node, CameraDesc& camera) {
                        : "perspective";
   const bool ortho = type == "orthographic";
   std::vector<std::string> keys = {"type", "position", "look_at", "up", "resolution"};
-  if (ortho) keys.insert(keys.end(), {"height"});
-  else keys.insert(keys.end(), {"fov", "lens_radius", "focus_distance"});
+  if (ortho)
+    keys.insert(keys.end(), {"height"});
+  else
+    keys.insert(keys.end(), {"fov", "lens_radius", "focus_distance"});
   node.check_keys(keys);
 
   camera.type = ortho ? CameraDesc::Type::kOrthographic : CameraDesc::Type::kPerspective;
@@ -54,8 +56,9 @@ void read_camera(const Node& node, CameraDesc& camera) {
   if (!(glm::length(glm::cross(camera.up, view)) >
         1e-6 * glm::length(camera.up) * glm::length(view))) {
     if (!node.has("up"))
-      node.fail("the default up [0, 1, 0] is parallel to the view direction (look_at - position); "
-                "give an \"up\"");
+      node.fail(
+          "the default up [0, 1, 0] is parallel to the view direction (look_at - position); "
+          "give an \"up\"");
     node.child("up").fail_expected(
         "a non-zero up direction that is not parallel to the view direction (look_at - position)");
   }
@@ -71,8 +74,8 @@ void read_camera(const Node& node, CameraDesc& camera) {
     const char* expected = "an array of 2 integers [width, height]";
     if (!resolution->json().is_array()) resolution->fail_expected(expected);
     if (resolution->json().size() != 2)
-      resolution->fail(fmt::format("expected {}, found an array of {}", expected,
-                                   resolution->json().size()));
+      resolution->fail(
+          fmt::format("expected {}, found an array of {}", expected, resolution->json().size()));
     camera.width = static_cast<int>(resolution->at(0).integer(1, kMaxResolution));
     camera.height = static_cast<int>(resolution->at(1).integer(1, kMaxResolution));
   }
@@ -116,9 +119,10 @@ void read_checked_settings(const Node& node, const std::vector<SettingSpec>& sch
 
 void read_unchecked_settings(const Node& node, const std::string& name, IntegratorSettings& out) {
   node.expect_object();
-  node.warn(fmt::format("the '{}' integrator is not built into this candela yet; its settings "
-                        "are kept but not checked",
-                        name));
+  node.warn(
+      fmt::format("the '{}' integrator is not built into this candela yet; its settings "
+                  "are kept but not checked",
+                  name));
   for (const std::string& key : node.keys()) {
     const Node value = node.child(key);
     if (const auto converted = to_setting(value.json())) {
@@ -154,15 +158,18 @@ void read_render(const Node& node, RenderSettings& render) {
   }
   if (const auto spp = node.optional("spp"))
     render.spp = static_cast<int>(spp->integer(1, std::numeric_limits<int>::max()));
-  if (const auto time = node.optional("time")) render.time_budget_s = time->number(greater_than(0.0));
+  if (const auto time = node.optional("time"))
+    render.time_budget_s = time->number(greater_than(0.0));
   if (const auto depth = node.optional("max_depth"))
     render.max_depth = static_cast<int>(depth->integer(-1, std::numeric_limits<int>::max()));
-  if (const auto seed = node.optional("seed")) render.seed = static_cast<uint64_t>(seed->integer(0));
+  if (const auto seed = node.optional("seed"))
+    render.seed = static_cast<uint64_t>(seed->integer(0));
 }
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(fmt::format("{}: cannot open scene file: {}", path, std::strerror(errno)));
+  if (!in)
+    throw InputError(fmt::format("{}: cannot open scene file: {}", path, std::strerror(errno)));
   std::ostringstream text;
   text << in.rdbuf();
   if (in.bad()) throw InputError(fmt::format("{}: cannot read scene file", path));
@@ -171,7 +178,9 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-Scene load_scene(const std::string& path) { return load_scene_from_string(read_file(path), path); }
+Scene load_scene(const std::string& path) {
+  return load_scene_from_string(read_file(path), path);
+}
 
 Scene load_scene_from_string(const std::string& json_text, const std::string& path) {
   const Json document = scene_json::parse_json(json_text, path);

@@ -13,7 +13,8 @@ namespace {
 const std::vector<std::string> kLightTypes = {"point", "spot", "directional", "environment"};
 
 std::vector<std::string> light_keys(const std::string& type) {
-  if (type == "point") return {"type", "position", "intensity", "ambient", "specular", "attenuation"};
+  if (type == "point")
+    return {"type", "position", "intensity", "ambient", "specular", "attenuation"};
   if (type == "spot")
     return {"type",     "position",    "direction", "intensity", "ambient",
             "specular", "attenuation", "cutoff",    "exponent"};

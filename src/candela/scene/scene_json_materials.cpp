@@ -15,7 +15,8 @@ const std::vector<std::string> kMaterialTypes = {"diffuse",    "phong",     "mir
 std::vector<std::string> material_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
   if (type == "diffuse") keys.insert(keys.end(), {"albedo"});
-  if (type == "phong") keys.insert(keys.end(), {"ambient", "diffuse", "specular", "shininess", "reflect"});
+  if (type == "phong")
+    keys.insert(keys.end(), {"ambient", "diffuse", "specular", "shininess", "reflect"});
   if (type == "mirror") keys.insert(keys.end(), {"reflectance"});
   if (type == "dielectric") keys.insert(keys.end(), {"ior", "tint", "fresnel"});
   if (type == "conductor") keys.insert(keys.end(), {"eta", "k", "preset", "roughness"});
@@ -28,9 +29,10 @@ std::vector<std::string> material_keys(const std::string& type) {
 Color reflectance_or(const Node& node, const char* key, const Color& fallback) {
   const Color c = node.colour_or(key, fallback);
   if (max_component(c) > 1.0)
-    node.child(key).warn(fmt::format("{} {} is above 1: the surface reflects more light than it "
-                                     "receives",
-                                     key, found_text(node.child(key).json())));
+    node.child(key).warn(
+        fmt::format("{} {} is above 1: the surface reflects more light than it "
+                    "receives",
+                    key, found_text(node.child(key).json())));
   return c;
 }
 

@@ -33,9 +33,12 @@ std::vector<std::string> shape_keys(const std::string& type) {
 Vec3 read_scale(const Node& node) {
   const char* expected = "a non-zero number or an array of 3 non-zero numbers";
   Vec3 s(1.0);
-  if (node.json().is_number()) s = Vec3(node.number());
-  else if (node.json().is_array()) s = node.vec3();
-  else node.fail_expected(expected);
+  if (node.json().is_number())
+    s = Vec3(node.number());
+  else if (node.json().is_array())
+    s = node.vec3();
+  else
+    node.fail_expected(expected);
   if (s.x == 0.0 || s.y == 0.0 || s.z == 0.0) node.fail_expected(expected);
   return s;
 }
@@ -49,17 +52,17 @@ Mat4 read_matrix(const Node& node) {
   } else if (size == 4) {
     for (int r = 0; r < 4; ++r) {
       const Node row = node.at(r);
-      if (!row.json().is_array() || row.json().size() != 4)
-        row.fail_expected("a row of 4 numbers");
+      if (!row.json().is_array() || row.json().size() != 4) row.fail_expected("a row of 4 numbers");
       for (int c = 0; c < 4; ++c) rows[r][c] = row.at(c).number();
     }
   } else {
     node.fail(fmt::format("expected {}, found an array of {}", expected, size));
   }
   if (rows[3][0] != 0.0 || rows[3][1] != 0.0 || rows[3][2] != 0.0 || rows[3][3] != 1.0)
-    node.fail(fmt::format("expected an affine matrix, whose last row is [0, 0, 0, 1], found "
-                          "[{}, {}, {}, {}]",
-                          rows[3][0], rows[3][1], rows[3][2], rows[3][3]));
+    node.fail(
+        fmt::format("expected an affine matrix, whose last row is [0, 0, 0, 1], found "
+                    "[{}, {}, {}, {}]",
+                    rows[3][0], rows[3][1], rows[3][2], rows[3][3]));
   const Mat4 m = matrix_from_rows(rows);
   double largest = 0.0;
   for (int r = 0; r < 3; ++r)
@@ -84,7 +87,8 @@ Transform read_transform(const Node& node) {
     const char* expected = "[axis_x, axis_y, axis_z, degrees]";
     if (!rotate->json().is_array()) rotate->fail_expected(expected);
     if (rotate->json().size() != 4)
-      rotate->fail(fmt::format("expected {}, found an array of {}", expected, rotate->json().size()));
+      rotate->fail(
+          fmt::format("expected {}, found an array of {}", expected, rotate->json().size()));
     for (int i = 0; i < 3; ++i) axis[i] = rotate->at(i).number();
     degrees = rotate->at(3).number();
     if (!(glm::length(axis) > 0.0)) rotate->fail_expected("a non-zero rotation axis");
@@ -119,7 +123,8 @@ TriangleMeshShape read_polygon(const Node& shape, bool quad) {
   const std::vector<Vec3> points =
       read_points(vertices, quad ? "an array of 4 points" : "an array of at least 3 points");
   if (quad && points.size() != 4)
-    vertices.fail(fmt::format("expected an array of 4 points, found an array of {}", points.size()));
+    vertices.fail(
+        fmt::format("expected an array of 4 points, found an array of {}", points.size()));
   if (!quad && points.size() < 3)
     vertices.fail(
         fmt::format("expected an array of at least 3 points, found an array of {}", points.size()));
@@ -164,7 +169,8 @@ TriangleMeshShape read_mesh(const Node& shape) {
     const Node tri = indices.at(t);
     if (!tri.json().is_array()) tri.fail_expected("an array of 3 integers");
     if (tri.json().size() != 3)
-      tri.fail(fmt::format("expected an array of 3 integers, found an array of {}", tri.json().size()));
+      tri.fail(
+          fmt::format("expected an array of 3 integers, found an array of {}", tri.json().size()));
     glm::ivec3 ids;
     for (int c = 0; c < 3; ++c) ids[c] = static_cast<int>(tri.at(c).integer(0, count - 1));
     mesh.triangles.push_back(ids);
@@ -199,9 +205,10 @@ void assign_mtl_materials(const Node& shape, const ObjMesh& obj, const std::stri
   const std::size_t missing =
       std::count(mesh.face_materials.begin(), mesh.face_materials.end(), -1);
   if (missing > 0)
-    shape.fail(fmt::format("missing required key 'material': {} of the {} triangles of {} have no "
-                           "MTL material",
-                           missing, mesh.face_materials.size(), path));
+    shape.fail(
+        fmt::format("missing required key 'material': {} of the {} triangles of {} have no "
+                    "MTL material",
+                    missing, mesh.face_materials.size(), path));
   std::vector<int> scene_index(obj.materials.size(), -1);
   for (int& m : mesh.face_materials) {
     if (scene_index[m] < 0) {

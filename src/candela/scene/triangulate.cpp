@@ -12,10 +12,14 @@ namespace {
 // Orientation tests are on twice-areas; values within this fraction of size^2 count as zero.
 constexpr double kAreaEpsilon = 1e-12;
 
-double cross2(const Vec2& a, const Vec2& b) { return a.x * b.y - a.y * b.x; }
+double cross2(const Vec2& a, const Vec2& b) {
+  return a.x * b.y - a.y * b.x;
+}
 
 // > 0 if a, b, c turn counter-clockwise (twice the signed area of the triangle).
-double orient(const Vec2& a, const Vec2& b, const Vec2& c) { return cross2(b - a, c - a); }
+double orient(const Vec2& a, const Vec2& b, const Vec2& c) {
+  return cross2(b - a, c - a);
+}
 
 double bbox_diagonal(std::span<const Vec3> points) {
   Vec3 lo(kInfinity), hi(-kInfinity);
@@ -102,8 +106,8 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 Triangulation triangulate_polygon(std::span<const Vec3> points, const TriangulateOptions& options) {
   Triangulation result;
-  result.error = check_plane(points, options.planar_tolerance, options.require_planar,
-                             result.normal);
+  result.error =
+      check_plane(points, options.planar_tolerance, options.require_planar, result.normal);
   if (!result.ok()) return result;
   const int n = static_cast<int>(points.size());
 
@@ -126,14 +130,16 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
     if (glm::length(p[j] - p[i]) <= 1e-12 * diagonal)
       return {{}, result.normal, fmt::format("vertices {} and {} coincide", i, j)};
     if (n > 3 && test.sign(orient(p[i], p[j], p[k])) == 0 && glm::dot(p[j] - p[i], p[k] - p[j]) < 0)
-      return {{}, result.normal,
+      return {{},
+              result.normal,
               fmt::format("the polygon is not simple: it folds back on itself at vertex {}", j)};
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
       if (test.intersect(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]))
-        return {{}, result.normal,
+        return {{},
+                result.normal,
                 fmt::format("the polygon is not simple: edges {}-{} and {}-{} intersect", i,
                             (i + 1) % n, j, (j + 1) % n)};
     }
@@ -166,7 +172,7 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
       if (!straight) result.triangles.emplace_back(a, current, c);
       remove(current);
       --remaining;
-      current = a;  // the neighbours are the likeliest next ears (Eberly 2002, section 3)
+      current = a;  // its neighbours are the likeliest next ears (Eberly 2002)
       clipped = true;
       break;
     }
@@ -179,7 +185,8 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
   // The triangles must tile the polygon exactly: their areas add up to the polygon's.
   double polygon_area = 0.0, triangles_area = 0.0;
   for (int i = 0; i < n; ++i) polygon_area += cross2(p[i], p[(i + 1) % n]) / 2.0;
-  for (const glm::ivec3& tri : result.triangles) triangles_area += orient(p[tri.x], p[tri.y], p[tri.z]) / 2.0;
+  for (const glm::ivec3& tri : result.triangles)
+    triangles_area += orient(p[tri.x], p[tri.y], p[tri.z]) / 2.0;
   if (result.triangles.empty() || std::abs(triangles_area - polygon_area) > 1e-9 * polygon_area)
     return {{}, result.normal, "the polygon could not be triangulated (numerically degenerate)"};
   return result;
@@ -195,12 +202,14 @@ Triangulation triangulate_quad(std::span<const Vec3> points, double planar_toler
   for (const glm::ivec3& h : halves) {
     const Vec3 &a = points[h.x], &b = points[h.y], &c = points[h.z];
     if (is_degenerate_triangle(a, b, c))
-      return {{}, result.normal,
+      return {{},
+              result.normal,
               fmt::format("the quad's triangle ({}, {}, {}) has zero area; use a 'polygon' or "
                           "a 'mesh' for a triangle",
                           h.x, h.y, h.z)};
     if (glm::dot(glm::cross(b - a, c - a), result.normal) <= 0.0)
-      return {{}, result.normal,
+      return {{},
+              result.normal,
               "the quad is not convex or crosses itself: its diagonal from vertex 0 to vertex 2 "
               "lies outside it (reorder the vertices, or use a 'polygon')"};
   }

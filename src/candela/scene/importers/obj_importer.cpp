@@ -25,8 +25,8 @@ Color clamped_colour(const tinyobj::real_t c[3], const std::string& path, const 
   return glm::max(v, Color(0.0));
 }
 
-// The MTL -> candela mapping documented in obj_importer.h. Illumination models: MTL file format
-// specification (Wavefront Advanced Visualizer manual, appendix B1, "illum_#").
+// The MTL -> candela mapping documented in obj_importer.h. Illumination models: the MTL file
+// format specification (Wavefront Technologies), "illum illum_#".
 Material map_mtl(const tinyobj::material_t& mtl, const std::string& stem, const std::string& path) {
   Material m;
   m.name = stem + "/" + mtl.name;
@@ -79,8 +79,8 @@ class MeshBuilder {
 
   Vec3 position(int v) const {
     if (v < 0 || 3 * static_cast<std::size_t>(v) + 2 >= attrib_.vertices.size())
-      throw InputError(fmt::format("{}: a face refers to vertex {}, which does not exist", path_,
-                                   v + 1));
+      throw InputError(
+          fmt::format("{}: a face refers to vertex {}, which does not exist", path_, v + 1));
     return Vec3(attrib_.vertices[3 * v], attrib_.vertices[3 * v + 1], attrib_.vertices[3 * v + 2]);
   }
 
@@ -89,7 +89,8 @@ class MeshBuilder {
     const auto [it, inserted] = ids_.try_emplace(key, static_cast<int>(mesh.positions.size()));
     if (!inserted) return it->second;
     mesh.positions.push_back(position(key.v));
-    const bool has_n = key.n >= 0 && 3 * static_cast<std::size_t>(key.n) + 2 < attrib_.normals.size();
+    const bool has_n =
+        key.n >= 0 && 3 * static_cast<std::size_t>(key.n) + 2 < attrib_.normals.size();
     const bool has_t =
         key.t >= 0 && 2 * static_cast<std::size_t>(key.t) + 1 < attrib_.texcoords.size();
     Vec3 n(0.0);
@@ -113,7 +114,8 @@ class MeshBuilder {
       mesh.normals.clear();
     }
     if (!uvs_ok_) {
-      if (any_uvs_) log_warning("{}: some face vertices have no texture coordinates; ignoring all", path_);
+      if (any_uvs_)
+        log_warning("{}: some face vertices have no texture coordinates; ignoring all", path_);
       mesh.uvs.clear();
     }
   }

@@ -1,0 +1,9 @@
+# Scene loader (src/candela/scene/): JSON validation, shapes, OBJ import, transforms, triangulation.
+candela_add_test(scene_test
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials_lights_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/json_reader_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/transform_test.cpp
+)

@@ -12,29 +12,19 @@
 #include "candela/camera/camera.h"
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
-#include "candela/lights/environment.h"
-#include "candela/lights/local_lights.h"
+#include "candela/integrators/local_shading.h"
 
 namespace candela {
 
-struct LocalSettings {
-  enum class Model { kOpenGL, kBrdf };
-  Model model = Model::kOpenGL;
-  bool local_viewer = true;
-  bool two_sided = true;
-  bool shadows = false;
-  bool clamp = true;
-};
-
+// The keys of `local`'s settings; `whitted` has the same ones plus its own.
 std::vector<SettingSpec> local_settings_schema();
-LocalSettings read_local_settings(const Scene& scene);
 
 class LocalIntegrator : public Integrator {
  public:
   void prepare(const Scene& scene) override;
   void render(Film& film, RenderControl& control) override;
   bool display_referred() const override {
-    return settings_.model == LocalSettings::Model::kOpenGL;
+    return shader_->settings().model == LocalSettings::Model::kOpenGL;
   }
 
   // Radiance (brdf model) or OpenGL colour (opengl model) seen along a camera ray. Public so
@@ -42,12 +32,10 @@ class LocalIntegrator : public Integrator {
   Color shade(const Ray& ray, const std::optional<Hit>& hit, uint64_t* rays_traced) const;
 
  private:
-  const Scene* scene_ = nullptr;
-  LocalSettings settings_;
   std::unique_ptr<Accel> accel_;
   std::unique_ptr<Camera> camera_;
-  std::vector<LocalLight> lights_;
-  Environment environment_;
+  std::unique_ptr<LocalShader> shader_;
+  uint64_t seed_ = 0;
 };
 
 }  // namespace candela

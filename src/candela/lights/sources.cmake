@@ -1,4 +1,5 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/local_lights.cpp
   ${CMAKE_CURRENT_LIST_DIR}/environment.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/emitters.cpp
 )

@@ -40,6 +40,16 @@ double fresnel_schlick(double cos_theta_i, double eta) {
   return f0 + (1.0 - f0) * m * m * m * m * m;
 }
 
+bool refract(const Vec3& wi, const Vec3& n, double eta, Vec3* wt) {
+  const double cos_i = glm::dot(n, wi);
+  const double sin2_i = std::max(0.0, 1.0 - cos_i * cos_i);
+  const double sin2_t = sin2_i / (eta * eta);
+  if (sin2_t >= 1.0) return false;
+  const double cos_t = std::sqrt(1.0 - sin2_t);
+  *wt = glm::normalize(-wi / eta + (cos_i / eta - cos_t) * n);
+  return true;
+}
+
 namespace {
 double fr_complex(double cos_theta_i, std::complex<double> eta) {
   // pbrt-v4 FrComplex (section 9.3.6).

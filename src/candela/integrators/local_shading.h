@@ -1,0 +1,76 @@
+// The local illumination term at one surface point, shared by `local` (at the first hit) and
+// `whitted` (at every node of the ray tree): the OpenGL 2.1 equation (model opengl) or each
+// material's BRDF under the same lights (model brdf), with optional shadow rays.
+//
+// Emissive shapes: with area_samples <= 1 each is the point-like light of local_lights.h; with
+// N > 1 it is N stratified points on its surface, each a light of intensity
+// L_e (A / N) cos(theta_y) (distributed ray tracing: soft shadows; the N-point estimate of the
+// area integral of the emitter's Lambertian intensity).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "candela/camera/camera.h"
+#include "candela/geometry/accel.h"
+#include "candela/lights/emitters.h"
+#include "candela/lights/environment.h"
+#include "candela/lights/local_lights.h"
+#include "candela/materials/opengl_coefficients.h"
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+struct LocalSettings {
+  enum class Model { kOpenGL, kBrdf };
+  Model model = Model::kOpenGL;
+  bool local_viewer = true;
+  bool two_sided = true;
+  bool shadows = false;
+  bool clamp = true;
+};
+
+// Reads render.<integrator>.{model, local_viewer, two_sided, shadows, clamp}.
+LocalSettings read_local_settings(const Scene& scene, const std::string& integrator);
+
+// One shadow ray of a local term, for the ray-tree inspector.
+struct ShadowRayRecord {
+  int light = -1;        // index into LocalShader::lights(), or -1 - emitter index for samples
+  Vec3 target{0.0};
+  bool blocked = false;
+};
+
+class LocalShader {
+ public:
+  LocalShader(const Scene& scene, const Accel& accel, const Camera& camera,
+              const LocalSettings& settings, int area_samples);
+
+  // The unclamped local term at `hit` seen along `ray`. `pattern` decorrelates the stratified
+  // emitter samples between shading points. Adds the shadow rays traced to *rays_traced and, if
+  // `shadow_log` is given, records each of them.
+  Color shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
+              std::vector<ShadowRayRecord>* shadow_log = nullptr) const;
+
+  // The normal on the side the ray arrived from, as the local term uses it (two-sided lighting).
+  Vec3 facing_normal(const Hit& hit) const;
+  Color background(const Vec3& direction) const { return environment_.radiance(direction); }
+  const LocalSettings& settings() const { return settings_; }
+  const std::vector<LocalLight>& lights() const { return lights_; }
+  const std::vector<Emitter>& emitters() const { return emitters_; }
+
+ private:
+  Color light_term(const Material& material, const OpenGLCoefficients& k, const LocalLight& light,
+                   const Hit& hit, const Vec3& n, const Vec3& n_toward_eye, const Vec3& wo,
+                   const Vec3& v, int record_id, uint64_t* rays_traced,
+                   std::vector<ShadowRayRecord>* shadow_log) const;
+  const Scene& scene_;
+  const Accel& accel_;
+  const Camera& camera_;
+  LocalSettings settings_;
+  int area_samples_;
+  std::vector<LocalLight> lights_;  // with area sampling: only the non-emitter lights
+  std::vector<Emitter> emitters_;
+  Environment environment_;
+};
+
+}  // namespace candela

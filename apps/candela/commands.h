@@ -21,6 +21,8 @@ struct RenderOptions {
   int threads = 0;
   double exposure = 0.0;
   bool quiet = false;
+  std::vector<int> ray_tree;  // X, Y
+  std::string ray_tree_json;
 };
 
 void add_render_command(CLI::App& app, RenderOptions& options);

@@ -1,7 +1,9 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <csignal>
+#include <cstring>
 #include <filesystem>
 
 #include "commands.h"
@@ -42,6 +44,11 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
   cmd->add_option("--exposure", o.exposure, "exposure in stops for PNG output");
   cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
+  cmd->add_option("--ray-tree", o.ray_tree, "print the ray tree of pixel X,Y (whitted)")
+      ->delimiter(',')
+      ->expected(2);
+  cmd->add_option("--ray-tree-json", o.ray_tree_json,
+                  "also write the ray tree of --ray-tree as JSON to this file");
 }
 
 int run_render(const RenderOptions& o) {
@@ -56,7 +63,18 @@ int run_render(const RenderOptions& o) {
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
-  resolve_integrator(scene);  // fail before any work on an unknown name
+  const IntegratorInfo& info = resolve_integrator(scene);  // fail before any work
+  if (!o.ray_tree_json.empty() && o.ray_tree.empty())
+    throw InputError("--ray-tree-json needs --ray-tree X,Y");
+  if (!o.ray_tree.empty()) {
+    if (!info.has_ray_tree)
+      throw InputError(fmt::format("--ray-tree: integrator '{}' builds no ray tree; use -i whitted",
+                                   info.name));
+    if (o.ray_tree[0] < 0 || o.ray_tree[0] >= scene.camera.width || o.ray_tree[1] < 0 ||
+        o.ray_tree[1] >= scene.camera.height)
+      throw InputError(fmt::format("--ray-tree {},{}: outside the {}x{} image", o.ray_tree[0],
+                                   o.ray_tree[1], scene.camera.width, scene.camera.height));
+  }
 
   const std::string output =
       o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
@@ -86,6 +104,23 @@ int run_render(const RenderOptions& o) {
   wo.exposure = o.exposure;
   wo.srgb = !result.display_referred;
   write_image(output, result.film->resolve(), wo);
+  if (!o.ray_tree.empty()) {
+    const auto tree = result.prepared->explain_pixel(o.ray_tree[0], o.ray_tree[1]);
+    const Color film_value = result.film->pixel(o.ray_tree[0], o.ray_tree[1]);
+    std::printf("%s", tree->text.c_str());
+    std::printf("%s", fmt::format("pixel ({}, {}) in the image = {:.6g} {:.6g} {:.6g} (mean of {} "
+                                  "samples)\n",
+                                  o.ray_tree[0], o.ray_tree[1], film_value.r, film_value.g,
+                                  film_value.b,
+                                  result.film->sample_count(o.ray_tree[0], o.ray_tree[1]))
+                          .c_str());
+    if (!o.ray_tree_json.empty()) {
+      std::FILE* f = std::fopen(o.ray_tree_json.c_str(), "w");
+      if (!f || std::fputs(tree->json.c_str(), f) < 0)
+        throw InputError(fmt::format("cannot write '{}': {}", o.ray_tree_json, std::strerror(errno)));
+      std::fclose(f);
+    }
+  }
   const uint64_t done = result.film->total_samples();
   const uint64_t total = static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
   if (result.interrupted) {

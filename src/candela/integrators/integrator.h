@@ -4,6 +4,7 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,16 @@ class Integrator {
   // writes to its framebuffer as they are) rather than linear radiance; PNG output then skips
   // the sRGB curve. Valid after prepare().
   virtual bool display_referred() const { return false; }
+  // The ray tree of the first sample of pixel (x, y) (text, JSON, and the radiance at its root),
+  // for integrators that build one (`whitted`); nullopt for the others. Valid after prepare().
+  struct PixelExplanation {
+    std::string text;
+    std::string json;
+    Color radiance{0.0};
+  };
+  virtual std::optional<PixelExplanation> explain_pixel(int /*x*/, int /*y*/) const {
+    return std::nullopt;
+  }
 };
 
 struct IntegratorInfo {
@@ -36,6 +47,7 @@ struct IntegratorInfo {
   std::string summary;  // one line: algorithm and seed-chapter section
   std::vector<SettingSpec> settings;
   std::function<std::unique_ptr<Integrator>()> create;
+  bool has_ray_tree = false;  // explain_pixel() gives the ray tree (--ray-tree)
 };
 
 const std::vector<IntegratorInfo>& integrator_registry();

@@ -1,7 +1,6 @@
 #include "candela/integrators/local.h"
 
 #include "candela/core/log.h"
-#include "candela/core/sampling.h"
 #include "candela/render/render_loop.h"
 
 namespace candela {
@@ -51,12 +50,7 @@ void LocalIntegrator::render(Film& film, RenderControl& control) {
     int n = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
-        // spp 1: exactly through the pixel centre (DESIGN.md section 2); otherwise correlated
-        // multi-jittered samples, stratified within the pixel.
-        Vec2 u(0.5);
-        if (spp > 1)
-          u = cmj_sample(static_cast<uint32_t>(pass), static_cast<uint32_t>(spp),
-                         static_cast<uint32_t>(pixel_seed(seed, x, y, width)));
+        const Vec2 u = pixel_sample(seed, x, y, width, pass, spp);
         rays[n++] = camera_->generate_ray(x + u.x, y + u.y, u);
       }
     accel_->intersect_coherent(std::span(rays, n), std::span(hits, n));

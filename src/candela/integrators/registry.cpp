@@ -3,6 +3,7 @@
 #include "candela/core/error.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local.h"
+#include "candela/integrators/whitted.h"
 
 namespace candela {
 
@@ -13,6 +14,10 @@ const std::vector<IntegratorInfo>& integrator_registry() {
       {"local",
        "OpenGL 2.1 fixed-function lighting per pixel (seed chapter 6.1, 6.3; spec 2.14.1)",
        local_settings_schema(), [] { return std::make_unique<LocalIntegrator>(); }},
+      {"whitted",
+       "Whitted recursive ray tracing: local term + k_r reflected + k_t refracted, shadow rays "
+       "(seed chapter 6.4.2)",
+       whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true},
   };
   return registry;
 }

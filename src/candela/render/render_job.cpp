@@ -36,6 +36,7 @@ RenderResult render_scene(const Scene& scene, RenderControl& control) {
   result.render_s = std::chrono::duration<double>(t2 - t1).count();
   result.interrupted = control.cancel.load();
   result.display_referred = integrator->display_referred();
+  result.prepared = std::move(integrator);
   return result;
 }
 

@@ -15,6 +15,7 @@ namespace candela {
 
 struct RenderResult {
   std::unique_ptr<Film> film;
+  std::unique_ptr<Integrator> prepared;  // the integrator, for explain_pixel()
   std::string integrator;
   int spp = 0;               // the budget asked for
   bool interrupted = false;  // cancelled before the budget was met

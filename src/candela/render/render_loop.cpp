@@ -4,11 +4,18 @@
 
 #include "candela/core/parallel.h"
 #include "candela/core/rng.h"
+#include "candela/core/sampling.h"
 
 namespace candela {
 
 uint64_t pixel_seed(uint64_t seed, int x, int y, int width) {
   return hash_combine(seed, static_cast<uint64_t>(y) * static_cast<uint64_t>(width) + x);
+}
+
+Vec2 pixel_sample(uint64_t seed, int x, int y, int width, int pass, int spp) {
+  if (spp <= 1) return Vec2(0.5);
+  return cmj_sample(static_cast<uint32_t>(pass), static_cast<uint32_t>(spp),
+                    static_cast<uint32_t>(pixel_seed(seed, x, y, width)));
 }
 
 int run_tiled_passes(int width, int height, RenderControl& control,

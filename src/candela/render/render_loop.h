@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <functional>
 
+#include "candela/core/math.h"
 #include "candela/render/render_control.h"
 
 namespace candela {
@@ -25,5 +26,10 @@ int run_tiled_passes(int width, int height, RenderControl& control,
 // Seed for pixel (x, y) of an image of `width` in render `seed`: the same pixel gets the same
 // random numbers whatever the thread count or tile order.
 uint64_t pixel_seed(uint64_t seed, int x, int y, int width);
+
+// Where sample `pass` of `spp` falls in pixel (x, y), in [0,1)^2: the centre for spp 1 (so that
+// `local` and `whitted` are exactly reproducible from the formulas, DESIGN.md section 2),
+// otherwise correlated multi-jittered samples (Kensler 2013), stratified within the pixel.
+Vec2 pixel_sample(uint64_t seed, int x, int y, int width, int pass, int spp);
 
 }  // namespace candela

@@ -77,6 +77,7 @@ struct DielectricMaterial {
   double ior = 1.5;
   Color tint{1.0};
   FresnelMode fresnel = FresnelMode::kExact;
+  Color absorption{0.0};  // Beer-Lambert coefficient inside, per scene unit: T = exp(-a d)
 };
 struct ConductorMaterial {
   Color eta{0.2, 0.92, 1.1};  // copper (see materials/conductor_presets.cpp)

@@ -18,7 +18,7 @@ std::vector<std::string> material_keys(const std::string& type) {
   if (type == "phong")
     keys.insert(keys.end(), {"ambient", "diffuse", "specular", "shininess", "reflect"});
   if (type == "mirror") keys.insert(keys.end(), {"reflectance"});
-  if (type == "dielectric") keys.insert(keys.end(), {"ior", "tint", "fresnel"});
+  if (type == "dielectric") keys.insert(keys.end(), {"ior", "tint", "fresnel", "absorption"});
   if (type == "conductor") keys.insert(keys.end(), {"eta", "k", "preset", "roughness"});
   if (type == "rough") keys.insert(keys.end(), {"base", "roughness", "metallic"});
   keys.insert(keys.end(), {"emission", "two_sided"});
@@ -89,6 +89,7 @@ MaterialModel read_model(const Node& node, const std::string& type) {
     DielectricMaterial d;
     d.ior = node.number_or("ior", d.ior, greater_than(0.0));
     d.tint = node.colour_or("tint", d.tint);
+    d.absorption = node.colour_or("absorption", d.absorption);
     if (const auto f = node.optional("fresnel"))
       d.fresnel = f->choice({"exact", "schlick"}, "Fresnel mode") == "schlick"
                       ? FresnelMode::kSchlick

@@ -1,0 +1,189 @@
+#include "candela/integrators/whitted.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "candela/core/overloaded.h"
+#include "candela/core/rng.h"
+#include "candela/integrators/local.h"
+#include "candela/materials/fresnel.h"
+#include "candela/render/render_loop.h"
+
+namespace candela {
+
+std::vector<SettingSpec> whitted_settings_schema() {
+  std::vector<SettingSpec> schema = local_settings_schema();
+  for (SettingSpec& s : schema)
+    if (s.key == "shadows") {
+      s.default_value = true;
+      s.doc = "shadow rays to every light (Whitted 1980); false lights every point unoccluded";
+    }
+  schema.push_back(number_setting(
+      "min_weight", 1e-3, 0.0, 1.0,
+      "contribution cut-off (exercise 6.2): a reflected or refracted ray whose accumulated "
+      "weight k_r k_t ... is below this in every channel is not traced"));
+  schema.push_back(number_setting(
+      "area_samples", 16, 1, 65536,
+      "stratified shadow samples per emissive shape per hit (soft shadows); 1 = the point at "
+      "its centroid, exactly as `local`", true));
+  return schema;
+}
+
+SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit& hit,
+                             bool radiance_scaling) {
+  SpecularSplit s;
+  const Vec3 n = hit.front_face ? hit.n_shading : -hit.n_shading;  // on the side of wo
+  const double cos_o = std::clamp(glm::dot(wo, n), 0.0, 1.0);
+  s.reflected = reflect_about(wo, n);  // w_s = 2 (w'.n) n - w' (seed section 6.3.3)
+  std::visit(
+      Overloaded{[](const DiffuseMaterial&) {}, [](const RoughMaterial&) {},
+                 [&](const PhongMaterial& m) { s.k_r = m.reflect; },
+                 [&](const MirrorMaterial& m) { s.k_r = m.reflectance; },
+                 [&](const ConductorMaterial& m) { s.k_r = fresnel_conductor(cos_o, m.eta, m.k); },
+                 [&](const DielectricMaterial& m) {
+                   // Entering when the ray meets the front (outside) side: eta = n_t / n_i.
+                   const double eta = hit.front_face ? m.ior : 1.0 / m.ior;
+                   const double signed_cos = hit.front_face ? cos_o : -cos_o;
+                   s.fresnel = m.fresnel == FresnelMode::kSchlick
+                                   ? fresnel_schlick(signed_cos, m.ior)
+                                   : fresnel_dielectric(signed_cos, m.ior);
+                   Vec3 wt;
+                   if (!refract(wo, n, eta, &wt)) {
+                     s.total_internal_reflection = true;
+                     s.fresnel = 1.0;  // all energy to the reflected ray
+                     s.k_r = Color(1.0);
+                     return;
+                   }
+                   s.refracted = wt;
+                   s.k_r = Color(s.fresnel);
+                   // Transmitted 1 - F. Radiance (not the OpenGL colour) is compressed by
+                   // (n_i/n_t)^2 across the interface (pbrt 4e section 9.5.2, non-symmetric
+                   // scattering); it cancels for a ray that enters and leaves the same medium.
+                   s.k_t = (1.0 - s.fresnel) * m.tint * (radiance_scaling ? 1.0 / (eta * eta) : 1.0);
+                 }},
+      material.model);
+  return s;
+}
+
+void WhittedIntegrator::prepare(const Scene& scene) {
+  scene_ = &scene;
+  const LocalSettings settings = read_local_settings(scene, "whitted");
+  accel_ = std::make_unique<Accel>(scene);
+  camera_ = std::make_unique<Camera>(scene.camera);
+  const int area_samples = static_cast<int>(setting_number(scene, "whitted", "area_samples"));
+  shader_ = std::make_unique<LocalShader>(scene, *accel_, *camera_, settings, area_samples);
+  max_depth_ = scene.render.max_depth.value_or(8);
+  if (max_depth_ < 0) max_depth_ = 1 << 20;  // -1: unbounded (min_weight still terminates)
+  min_weight_ = setting_number(scene, "whitted", "min_weight");
+  spp_ = scene.render.spp.value_or(1);
+}
+
+Color WhittedIntegrator::trace(const Ray& ray, RayTreeNode::Kind kind, int depth,
+                               const Color& weight, uint32_t pattern, uint64_t* rays_traced,
+                               RayTreeNode* node) const {
+  ++*rays_traced;
+  const std::optional<Hit> hit = accel_->intersect(ray);
+  if (node) {
+    node->kind = kind;
+    node->depth = depth;
+    node->origin = ray.origin;
+    node->direction = ray.direction;
+    node->weight = weight;
+  }
+  if (!hit) {
+    const Color background = shader_->background(ray.direction);
+    if (node) node->local = node->radiance = background;
+    return background;
+  }
+  const Material& material = scene_->materials[hit->material];
+  // Decorrelate the area-light samples of different nodes of one pixel's tree.
+  const auto node_pattern = static_cast<uint32_t>(
+      hash_combine(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind)));
+  Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr);
+  // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
+  Color transmittance(1.0);
+  if (const auto* d = std::get_if<DielectricMaterial>(&material.model); d && !hit->front_face)
+    transmittance = glm::exp(-d->absorption * hit->t);
+  const bool brdf = shader_->settings().model == LocalSettings::Model::kBrdf;
+  const SpecularSplit split = specular_split(material, -ray.direction, *hit, brdf);
+  if (node) {
+    node->hit = true;
+    node->point = hit->p;
+    node->shape = hit->shape;
+    node->shape_label = fmt::format("{} {}", scene_->shapes[hit->shape].type,
+                                    scene_->shapes[hit->shape].pointer);
+    node->material = material.name;
+    node->front_face = hit->front_face;
+    node->local = L;
+    node->transmittance = transmittance;
+    node->fresnel = split.fresnel;
+    node->total_internal_reflection = split.total_internal_reflection;
+    node->k_r = split.k_r;
+    node->k_t = split.k_t;
+  }
+  const Vec3 n_geo = hit->front_face ? hit->n_geo : -hit->n_geo;
+  const struct {
+    Color k;
+    Vec3 w;
+    RayTreeNode::Kind kind;
+  } children[2] = {{split.k_r, split.reflected, RayTreeNode::Kind::kReflected},
+                   {split.k_t, split.refracted, RayTreeNode::Kind::kRefracted}};
+  for (const auto& child : children) {
+    if (is_black(child.k)) continue;
+    if (depth + 1 >= max_depth_) {  // exercise 6.2: the depth limit
+      if (node) node->pruned = "max_depth";
+      continue;
+    }
+    const Color child_weight = weight * transmittance * child.k;
+    if (max_component(child_weight) < min_weight_) {  // exercise 6.2: the contribution cut-off
+      if (node) node->pruned = "min_weight";
+      continue;
+    }
+    RayTreeNode* child_node = nullptr;
+    if (node) {
+      node->children.push_back(std::make_unique<RayTreeNode>());
+      child_node = node->children.back().get();
+    }
+    L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), child.kind, depth + 1, child_weight,
+                         pattern, rays_traced, child_node);
+  }
+  L *= transmittance;
+  if (node) node->radiance = L;
+  return L;
+}
+
+Color WhittedIntegrator::pixel_value(int x, int y, int pass, int spp, uint64_t* rays,
+                                     RayTreeNode* root) const {
+  const int width = scene_->camera.width;
+  const uint64_t seed = scene_->render.seed;
+  const Vec2 u = pixel_sample(seed, x, y, width, pass, spp);
+  const Ray ray = camera_->generate_ray(x + u.x, y + u.y, u);
+  const auto pattern = static_cast<uint32_t>(hash_combine(pixel_seed(seed, x, y, width), pass));
+  const Color c = trace(ray, RayTreeNode::Kind::kPrimary, 0, Color(1.0), pattern, rays, root);
+  return shader_->settings().clamp ? clamp01(c) : c;
+}
+
+void WhittedIntegrator::render(Film& film, RenderControl& control) {
+  spp_ = control.spp;
+  run_tiled_passes(film.width(), film.height(), control, [&](const Tile& tile, int pass) {
+    uint64_t rays = 0;
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x)
+        film.add_sample(x, y, pixel_value(x, y, pass, spp_, &rays, nullptr));
+    control.rays_traced += rays;
+  });
+}
+
+std::optional<Integrator::PixelExplanation> WhittedIntegrator::explain_pixel(int x, int y) const {
+  RayTreeNode root;
+  uint64_t rays = 0;
+  const Color c = pixel_value(x, y, 0, spp_, &rays, &root);
+  return PixelExplanation{ray_tree_text(root, *shader_) +
+                              fmt::format("pixel ({}, {}) sample 0 = {:.6g} {:.6g} {:.6g}{}\n", x,
+                                          y, c.r, c.g, c.b,
+                                          shader_->settings().clamp ? " (clamped)" : ""),
+                          ray_tree_json(root, *shader_), c};
+}
+
+}  // namespace candela

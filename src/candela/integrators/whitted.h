@@ -1,0 +1,56 @@
+// `whitted`: recursive ray tracing (Whitted 1980; the seed chapter section 6.4.2 and exercises
+// 6.2, 6.4, 6.7). The image is the sum over each pixel's binary ray tree of the local term at
+// every node: L = T [L_local + k_r L(reflected) + k_t L(refracted)], light paths L D? S* E.
+//
+// Settings (render.whitted): the keys of `local` (shadows default true), min_weight,
+// area_samples; render.max_depth (default 8) limits the depth of the tree.
+#pragma once
+
+#include <memory>
+
+#include "candela/camera/camera.h"
+#include "candela/geometry/accel.h"
+#include "candela/integrators/integrator.h"
+#include "candela/integrators/local_shading.h"
+#include "candela/integrators/ray_tree.h"
+
+namespace candela {
+
+std::vector<SettingSpec> whitted_settings_schema();
+
+// The weights of the specular children of a hit: k_r along the mirror direction, k_t along the
+// refracted one (DESIGN.md section 2, the whitted column of the material table).
+struct SpecularSplit {
+  Color k_r{0.0}, k_t{0.0};
+  Vec3 reflected{0.0}, refracted{0.0};
+  double fresnel = -1.0;  // dielectrics only
+  bool total_internal_reflection = false;
+};
+SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit& hit,
+                             bool radiance_scaling);
+
+class WhittedIntegrator : public Integrator {
+ public:
+  void prepare(const Scene& scene) override;
+  void render(Film& film, RenderControl& control) override;
+  bool display_referred() const override {
+    return shader_->settings().model == LocalSettings::Model::kOpenGL;
+  }
+  std::optional<PixelExplanation> explain_pixel(int x, int y) const override;
+
+  // Radiance along a ray whose tree starts at `depth`; `node` (may be null) receives the tree.
+  Color trace(const Ray& ray, RayTreeNode::Kind kind, int depth, const Color& weight,
+              uint32_t pattern, uint64_t* rays_traced, RayTreeNode* node) const;
+
+ private:
+  Color pixel_value(int x, int y, int pass, int spp, uint64_t* rays, RayTreeNode* root) const;
+  const Scene* scene_ = nullptr;
+  std::unique_ptr<Accel> accel_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<LocalShader> shader_;
+  int max_depth_ = 8;
+  double min_weight_ = 1e-3;
+  int spp_ = 1;
+};
+
+}  // namespace candela

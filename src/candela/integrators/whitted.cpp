@@ -79,9 +79,9 @@ void WhittedIntegrator::prepare(const Scene& scene) {
   spp_ = scene.render.spp.value_or(1);
 }
 
-Color WhittedIntegrator::trace(const Ray& ray, RayTreeNode::Kind kind, int depth,
-                               const Color& weight, uint32_t pattern, uint64_t* rays_traced,
-                               RayTreeNode* node) const {
+Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind,
+                               int depth, const Color& weight, uint32_t pattern,
+                               uint64_t* rays_traced, RayTreeNode* node) const {
   ++*rays_traced;
   const std::optional<Hit> hit = accel_->intersect(ray);
   if (node) {
@@ -104,7 +104,7 @@ Color WhittedIntegrator::trace(const Ray& ray, RayTreeNode::Kind kind, int depth
   // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
   Color transmittance(1.0);
   if (const auto* d = std::get_if<DielectricMaterial>(&material.model); d && !hit->front_face)
-    transmittance = glm::exp(-d->absorption * hit->t);
+    transmittance = glm::exp(-d->absorption * glm::length(hit->p - start));
   const bool brdf = shader_->settings().model == LocalSettings::Model::kBrdf;
   const SpecularSplit split = specular_split(material, -ray.direction, *hit, brdf);
   if (node) {
@@ -145,8 +145,8 @@ Color WhittedIntegrator::trace(const Ray& ray, RayTreeNode::Kind kind, int depth
       node->children.push_back(std::make_unique<RayTreeNode>());
       child_node = node->children.back().get();
     }
-    L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), child.kind, depth + 1, child_weight,
-                         pattern, rays_traced, child_node);
+    L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), hit->p, child.kind, depth + 1,
+                         child_weight, pattern, rays_traced, child_node);
   }
   L *= transmittance;
   if (node) node->radiance = L;
@@ -160,7 +160,8 @@ Color WhittedIntegrator::pixel_value(int x, int y, int pass, int spp, uint64_t* 
   const Vec2 u = pixel_sample(seed, x, y, width, pass, spp);
   const Ray ray = camera_->generate_ray(x + u.x, y + u.y, u);
   const auto pattern = static_cast<uint32_t>(hash_combine(pixel_seed(seed, x, y, width), pass));
-  const Color c = trace(ray, RayTreeNode::Kind::kPrimary, 0, Color(1.0), pattern, rays, root);
+  const Color c =
+      trace(ray, ray.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0), pattern, rays, root);
   return shader_->settings().clamp ? clamp01(c) : c;
 }
 

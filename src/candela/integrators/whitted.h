@@ -39,8 +39,11 @@ class WhittedIntegrator : public Integrator {
   std::optional<PixelExplanation> explain_pixel(int x, int y) const override;
 
   // Radiance along a ray whose tree starts at `depth`; `node` (may be null) receives the tree.
-  Color trace(const Ray& ray, RayTreeNode::Kind kind, int depth, const Color& weight,
-              uint32_t pattern, uint64_t* rays_traced, RayTreeNode* node) const;
+  // `start` is the surface point (or eye) the ray leaves from: ray.origin is pushed off the
+  // surface by an epsilon, and Beer-Lambert attenuation uses the true segment length.
+  Color trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
+              const Color& weight, uint32_t pattern, uint64_t* rays_traced,
+              RayTreeNode* node) const;
 
  private:
   Color pixel_value(int x, int y, int pass, int spp, uint64_t* rays, RayTreeNode* root) const;

@@ -15,7 +15,8 @@ namespace candela {
 
 struct RenderResult {
   std::unique_ptr<Film> film;
-  std::unique_ptr<Integrator> prepared;  // the integrator, for explain_pixel()
+  // The prepared integrator, for explain_pixel(); it refers to the Scene, which must outlive it.
+  std::unique_ptr<Integrator> prepared;
   std::string integrator;
   int spp = 0;               // the budget asked for
   bool interrupted = false;  // cancelled before the budget was met

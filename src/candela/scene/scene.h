@@ -13,6 +13,7 @@
 
 #include "candela/core/math.h"
 #include "candela/core/spectrum.h"
+#include "candela/film/film.h"
 
 namespace candela {
 
@@ -55,27 +56,53 @@ struct RenderSettings {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Textures (docs/SCENE_FORMAT.md, "Textures"): a colour that varies with the surface's uv.
+// Both kinds look up at (u Su + ou, v Sv + ov), repeating in both directions.
+struct Texture {
+  enum class Type { kChecker, kImage };
+  Type type = Type::kChecker;
+  Color even{1.0};  // checker: where floor(u Su + ou) + floor(v Sv + ov) is even
+  Color odd{0.0};   // checker: where it is odd
+  int image = -1;   // image: index into Scene::texture_images
+  std::string file;  // image: absolute path, so that each file is loaded once
+  Vec2 scale{1.0};
+  Vec2 offset{0.0};
+};
+
+// A material colour: `value`, or Scene::textures[texture] evaluated at the hit's uv when
+// texture >= 0 (materials/texture.h, eval_color). Converts implicitly from a plain Color.
+struct ColorParam {
+  Color value{0.0};
+  int texture = -1;
+
+  ColorParam() = default;
+  ColorParam(const Color& c) : value(c) {}
+  bool textured() const { return texture >= 0; }
+  friend bool operator==(const ColorParam&, const ColorParam&) = default;
+};
+
+// ---------------------------------------------------------------------------------------------
 // Materials: std::variant of plain structs. To add a type: add the struct, add it to
 // MaterialModel, and the compiler lists every std::visit that needs a case
 // (materials/opengl_coefficients.cpp, materials/brdf.cpp, scene/scene_json_materials.cpp).
 struct DiffuseMaterial {
-  Color albedo{0.8};
+  ColorParam albedo{Color(0.8)};
 };
 // The seed's Phong material: OpenGL glMaterial coefficients. Defaults are OpenGL's (Table 2.11).
 struct PhongMaterial {
-  Color ambient{0.2};
-  Color diffuse{0.8};
-  Color specular{0.0};
+  ColorParam ambient{Color(0.2)};
+  ColorParam diffuse{Color(0.8)};
+  ColorParam specular{Color(0.0)};
   double shininess = 0.0;
-  Color reflect{0.0};  // Whitted k_r
+  ColorParam reflect{Color(0.0)};  // Whitted k_r
 };
 struct MirrorMaterial {
-  Color reflectance{1.0};
+  ColorParam reflectance{Color(1.0)};
 };
 enum class FresnelMode { kExact, kSchlick };
 struct DielectricMaterial {
   double ior = 1.5;
-  Color tint{1.0};
+  ColorParam tint{Color(1.0)};
   FresnelMode fresnel = FresnelMode::kExact;
   Color absorption{0.0};  // Beer-Lambert coefficient inside, per scene unit: T = exp(-a d)
 };
@@ -87,7 +114,7 @@ struct ConductorMaterial {
 };
 // glTF 2.0 metallic-roughness (Khronos glTF 2.0 specification, Appendix B).
 struct RoughMaterial {
-  Color base{0.8};
+  ColorParam base{Color(0.8)};
   double roughness = 0.5;
   double metallic = 0.0;
 };
@@ -97,7 +124,7 @@ using MaterialModel = std::variant<DiffuseMaterial, PhongMaterial, MirrorMateria
 struct Material {
   std::string name;
   MaterialModel model;
-  Color emission{0.0};  // radiance leaving the front side (both sides if two_sided)
+  Color emission{0.0};  // radiance leaving the front side (both sides if two_sided); untextured
   bool two_sided = false;
 };
 
@@ -175,6 +202,8 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Light> lights;
   std::vector<Shape> shapes;
+  std::vector<Texture> textures;      // indexed by ColorParam::texture
+  std::vector<Image> texture_images;  // indexed by Texture::image; linear RGB
 };
 
 int material_of_triangle(const TriangleMeshShape& mesh, int triangle);

@@ -1,1 +1,12 @@
-
+# candela_bench: Google Benchmark cases of docs/PERFORMANCE.md (Embree ray throughput and whole
+# `local` renders against raw Embree). Run from anywhere; scene paths are compiled in.
+add_executable(candela_bench
+  bench_scenes.cpp
+  raw_trace.cpp
+  embree_bench.cpp
+  render_bench.cpp
+  local_breakdown_bench.cpp)
+target_link_libraries(candela_bench PRIVATE candela benchmark::benchmark benchmark::benchmark_main)
+target_compile_definitions(candela_bench PRIVATE
+  CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "candela/core/large_buffer.h"
 #include "candela/core/spectrum.h"
 
 namespace candela {
@@ -51,13 +52,13 @@ class Film {
   Image resolve() const;
 
  private:
-  struct Pixel {
-    Color sum{0.0};
-    uint32_t count = 0;
+  struct Pixel {  // all-zero bytes = no samples (LargeBuffer)
+    Color sum;
+    uint32_t count;
   };
   int width_;
   int height_;
-  std::vector<Pixel> pixels_;
+  LargeBuffer<Pixel> pixels_;
 };
 
 }  // namespace candela

@@ -4,6 +4,27 @@
 
 namespace candela {
 
+namespace {
+
+// x^e for the spot exponent and shininess, x in [0, 1]. 0 and 1 are common (the spot lights that
+// stand for emitters have exponent 1, diffuse materials shininess 0) and OpenGL shininess is
+// mostly a small integer (the spec clamps it to [0, 128]): std::pow costs 15-30 ns, repeated
+// squaring a few multiplications (within a few ulps of pow).
+inline double pow_exponent(double x, double e) {
+  if (e == 0.0) return 1.0;  // 0^0 = 1 (spec section 2.14.1)
+  if (e == 1.0) return x;
+  if (e > 0.0 && e <= 128.0 && e == std::floor(e)) {
+    auto n = static_cast<unsigned>(e);
+    double result = 1.0;
+    for (double base = x; n != 0; n >>= 1, base *= base)
+      if (n & 1u) result *= base;
+    return result;
+  }
+  return std::pow(x, e);
+}
+
+}  // namespace
+
 LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
   LightGeometry g;
   if (light.kind == LocalLight::Kind::kDirectional) {
@@ -17,7 +38,7 @@ LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
   g.attenuation = 1.0 / (k.x + k.y * g.distance + k.z * g.distance * g.distance);
   if (light.kind == LocalLight::Kind::kSpot) {
     const double cos_axis = glm::dot(-g.to_light, light.direction);  // P_pliV . s_dli
-    g.spot = cos_axis >= light.cos_cutoff ? std::pow(std::max(cos_axis, 0.0), light.exponent)
+    g.spot = cos_axis >= light.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), light.exponent)
                                           : 0.0;
   }
   return g;
@@ -32,12 +53,13 @@ Color opengl_light_term(const OpenGLCoefficients& k, const LocalLight& light,
     const double n_dot_l = glm::dot(n, g.to_light);
     if (n_dot_l > 0.0) {
       c += n_dot_l * k.diffuse * light.diffuse;
+      if (is_black(k.specular) || is_black(light.specular)) return scale * c;
       const Vec3 half = g.to_light + v;
       const double len = glm::length(half);
       // 0^0 = 1 (spec section 2.14.1): shininess 0 gives the full specular colour. l + v = 0
       // (viewer exactly opposite the light) has no half vector and no highlight.
       if (len > 0.0)
-        c += std::pow(std::max(glm::dot(n, half / len), 0.0), k.shininess) * k.specular *
+        c += pow_exponent(std::max(glm::dot(n, half / len), 0.0), k.shininess) * k.specular *
              light.specular;
     }
   }

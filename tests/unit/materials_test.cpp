@@ -76,9 +76,11 @@ TEST(Ggx, DistributionIsNormalisedAndAlphaOneIsUniform) {
 }
 
 TEST(Brdf, LambertAndNormalisedPhong) {
+  const Scene scene;  // no textures
+  const Vec2 uv(0.0);
   const Vec3 n(0, 0, 1);
   const Material lambert{"d", DiffuseMaterial{Color(0.5)}, Color(0.0), false};
-  EXPECT_NEAR(eval_brdf(lambert, n, glm::normalize(Vec3(1, 0, 1)), n).r, 0.159155, 1e-6);
+  EXPECT_NEAR(eval_brdf(lambert, scene, uv, n, glm::normalize(Vec3(1, 0, 1)), n).r, 0.159155, 1e-6);
   // Modified Phong k_s (n+2)/(2 pi) cos^n(alpha): at normal incidence its albedo is 1
   // (FORMULAS.md section 6), checked by Monte Carlo-free quadrature over the hemisphere.
   const Material phong{"p", PhongMaterial{Color(0.0), Color(0.0), Color(1.0), 10.0, Color(0.0)},
@@ -90,31 +92,33 @@ TEST(Brdf, LambertAndNormalisedPhong) {
       const double theta = (i + 0.5) / nt * kPi / 2, phi = (j + 0.5) / np * 2 * kPi;
       const Vec3 wi(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi),
                     std::cos(theta));
-      albedo += eval_brdf(phong, n, wi, n).r * std::cos(theta) * std::sin(theta) *
+      albedo += eval_brdf(phong, scene, uv, n, wi, n).r * std::cos(theta) * std::sin(theta) *
                 (kPi / 2 / nt) * (2 * kPi / np);
     }
   EXPECT_NEAR(albedo, 1.0, 1e-4);
   // Below the surface there is no reflection.
-  EXPECT_EQ(eval_brdf(lambert, n, Vec3(0, 0, -1), n).r, 0.0);
+  EXPECT_EQ(eval_brdf(lambert, scene, uv, n, Vec3(0, 0, -1), n).r, 0.0);
 }
 
 TEST(OpenGLCoefficientsTest, TableOfDesignMd) {
+  const Scene scene;  // no textures
+  const Vec2 uv(0.0);
   const Material d{"d", DiffuseMaterial{Color(0.7)}, Color(1, 2, 3), false};
-  const auto kd = opengl_coefficients(d, true);
+  const auto kd = opengl_coefficients(d, scene, uv, true);
   EXPECT_EQ(kd.ambient, Color(0.7));
   EXPECT_EQ(kd.diffuse, Color(0.7));
   EXPECT_EQ(kd.specular, Color(0.0));
   EXPECT_EQ(kd.emission, Color(1, 2, 3));
-  EXPECT_EQ(opengl_coefficients(d, false).emission, Color(0.0));  // front side only
+  EXPECT_EQ(opengl_coefficients(d, scene, uv, false).emission, Color(0.0));  // front side only
   Material two = d;
   two.two_sided = true;
-  EXPECT_EQ(opengl_coefficients(two, false).emission, Color(1, 2, 3));
+  EXPECT_EQ(opengl_coefficients(two, scene, uv, false).emission, Color(1, 2, 3));
   const Material m{"m", MirrorMaterial{Color(0.9)}, Color(0.0), false};
-  EXPECT_EQ(opengl_coefficients(m, true).diffuse, Color(0.0));
+  EXPECT_EQ(opengl_coefficients(m, scene, uv, true).diffuse, Color(0.0));
   const Material p{"p", PhongMaterial{Color(0.2), Color(1, 0.8, 0), Color(1), 100, Color(0)},
                    Color(0.0), false};
-  EXPECT_EQ(opengl_coefficients(p, true).shininess, 100.0);
-  EXPECT_EQ(opengl_coefficients(p, true).diffuse, Color(1, 0.8, 0));
+  EXPECT_EQ(opengl_coefficients(p, scene, uv, true).shininess, 100.0);
+  EXPECT_EQ(opengl_coefficients(p, scene, uv, true).diffuse, Color(1, 0.8, 0));
 }
 
 }  // namespace

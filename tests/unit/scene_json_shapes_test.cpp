@@ -276,21 +276,21 @@ TEST(SceneJsonObj, MtlMaterialsAreMappedAndAppended) {
   Scene s;
   const std::string log = warnings_of(with_shape(R"({"type": "obj", "file": "m/thing.obj"})"), &s,
                                       (dir.path() / "scene.json").string());
-  EXPECT_TRUE(contains(log, "textures are not supported yet; map_Kd of red ignored"));
+  EXPECT_TRUE(contains(log, "MTL textures are not read yet; map_Kd of red ignored"));
   ASSERT_EQ(s.materials.size(), 4u);  // white + the three MTL materials, in order of use
   EXPECT_EQ(s.materials[1].name, "thing/red");
   EXPECT_EQ(s.materials[2].name, "thing/glass");
   EXPECT_EQ(s.materials[3].name, "thing/chrome");
   const auto& red = std::get<PhongMaterial>(s.materials[1].model);
-  EXPECT_NEAR(glm::length(red.ambient - Color(0.1, 0, 0)), 0.0, 1e-6);
-  EXPECT_NEAR(glm::length(red.diffuse - Color(0.8, 0.1, 0.1)), 0.0, 1e-6);
-  EXPECT_NEAR(glm::length(red.specular - Color(0.5)), 0.0, 1e-6);
+  EXPECT_NEAR(glm::length(red.ambient.value - Color(0.1, 0, 0)), 0.0, 1e-6);
+  EXPECT_NEAR(glm::length(red.diffuse.value - Color(0.8, 0.1, 0.1)), 0.0, 1e-6);
+  EXPECT_NEAR(glm::length(red.specular.value - Color(0.5)), 0.0, 1e-6);
   EXPECT_EQ(red.shininess, 64.0);
   EXPECT_EQ(red.reflect, Color(0.0));  // illum 2: no ray-traced reflection
   EXPECT_NEAR(glm::length(s.materials[1].emission - Color(1, 0.5, 0)), 0.0, 1e-6);
   EXPECT_NEAR(std::get<DielectricMaterial>(s.materials[2].model).ior, 1.45, 1e-6);
-  EXPECT_NEAR(glm::length(std::get<PhongMaterial>(s.materials[3].model).reflect - Color(0.9)), 0.0,
-              1e-6);
+  EXPECT_NEAR(glm::length(std::get<PhongMaterial>(s.materials[3].model).reflect.value - Color(0.9)),
+              0.0, 1e-6);
 
   const auto& m = mesh0(s);
   ASSERT_EQ(m.triangles.size(), 4u);  // quad -> 2, plus 2 triangles

@@ -64,7 +64,8 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
   const double cos_i = glm::dot(n, g.to_light);
   if (!lit || cos_i <= 0.0) return Color(0.0);
   // L_o = f_r E with E = I f(d) spot cos(theta_i).
-  return eval_brdf(material, wo, g.to_light, n) * light.diffuse * (g.attenuation * g.spot * cos_i);
+  return eval_brdf(material, scene_, hit.uv, wo, g.to_light, n) * light.diffuse *
+         (g.attenuation * g.spot * cos_i);
 }
 
 Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
@@ -76,7 +77,7 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
   const Vec3 wo = -ray.direction;
   const Vec3 v = brdf || settings_.local_viewer ? glm::normalize(camera_.position() - hit.p)
                                                 : camera_.infinite_viewer_direction();
-  const OpenGLCoefficients k = opengl_coefficients(material, hit.front_face);
+  const OpenGLCoefficients k = opengl_coefficients(material, scene_, hit.uv, hit.front_face);
   Color c = brdf ? k.emission : opengl_base_term(k, scene_.ambient);
   for (size_t i = 0; i < lights_.size(); ++i) {
     // The point standing for an emissive shape does not light that shape itself (a convex or

@@ -8,6 +8,7 @@
 #include "candela/core/rng.h"
 #include "candela/integrators/local.h"
 #include "candela/materials/fresnel.h"
+#include "candela/materials/texture.h"
 #include "candela/render/render_loop.h"
 
 namespace candela {
@@ -32,14 +33,21 @@ std::vector<SettingSpec> whitted_settings_schema() {
 
 SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit& hit,
                              bool radiance_scaling) {
+  static const Scene untextured;
+  return specular_split(material, untextured, wo, hit, radiance_scaling);
+}
+
+SpecularSplit specular_split(const Material& material, const Scene& scene, const Vec3& wo,
+                             const Hit& hit, bool radiance_scaling) {
+  const auto at_uv = [&](const ColorParam& c) { return eval_color(c, scene, hit.uv); };
   SpecularSplit s;
   const Vec3 n = hit.front_face ? hit.n_shading : -hit.n_shading;  // on the side of wo
   const double cos_o = std::clamp(glm::dot(wo, n), 0.0, 1.0);
   s.reflected = reflect_about(wo, n);  // w_s = 2 (w'.n) n - w' (seed section 6.3.3)
   std::visit(
       Overloaded{[](const DiffuseMaterial&) {}, [](const RoughMaterial&) {},
-                 [&](const PhongMaterial& m) { s.k_r = m.reflect; },
-                 [&](const MirrorMaterial& m) { s.k_r = m.reflectance; },
+                 [&](const PhongMaterial& m) { s.k_r = at_uv(m.reflect); },
+                 [&](const MirrorMaterial& m) { s.k_r = at_uv(m.reflectance); },
                  [&](const ConductorMaterial& m) { s.k_r = fresnel_conductor(cos_o, m.eta, m.k); },
                  [&](const DielectricMaterial& m) {
                    // Entering when the ray meets the front (outside) side: eta = n_t / n_i.
@@ -60,7 +68,8 @@ SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit
                    // Transmitted 1 - F. Radiance (not the OpenGL colour) is compressed by
                    // (n_i/n_t)^2 across the interface (pbrt 4e section 9.5.2, non-symmetric
                    // scattering); it cancels for a ray that enters and leaves the same medium.
-                   s.k_t = (1.0 - s.fresnel) * m.tint * (radiance_scaling ? 1.0 / (eta * eta) : 1.0);
+                   s.k_t = (1.0 - s.fresnel) * at_uv(m.tint) *
+                           (radiance_scaling ? 1.0 / (eta * eta) : 1.0);
                  }},
       material.model);
   return s;
@@ -106,7 +115,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   if (const auto* d = std::get_if<DielectricMaterial>(&material.model); d && !hit->front_face)
     transmittance = glm::exp(-d->absorption * glm::length(hit->p - start));
   const bool brdf = shader_->settings().model == LocalSettings::Model::kBrdf;
-  const SpecularSplit split = specular_split(material, -ray.direction, *hit, brdf);
+  const SpecularSplit split = specular_split(material, *scene_, -ray.direction, *hit, brdf);
   if (node) {
     node->hit = true;
     node->point = hit->p;

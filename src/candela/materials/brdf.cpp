@@ -4,6 +4,7 @@
 
 #include "candela/core/overloaded.h"
 #include "candela/materials/fresnel.h"
+#include "candela/materials/texture.h"
 
 namespace candela {
 
@@ -40,20 +41,22 @@ Color microfacet(const Vec3& wo, const Vec3& wi, const Vec3& n, double alpha, Fr
 }
 }  // namespace
 
-Color eval_brdf(const Material& material, const Vec3& wo, const Vec3& wi, const Vec3& n) {
+Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, const Vec3& wo,
+                const Vec3& wi, const Vec3& n) {
   const double cos_o = glm::dot(n, wo), cos_i = glm::dot(n, wi);
   if (cos_i <= 0.0 || cos_o <= 0.0) return Color(0.0);
+  const auto at_uv = [&](const ColorParam& c) { return eval_color(c, scene, uv); };
   return std::visit(
       Overloaded{
           // Lambert: rho / pi.
-          [](const DiffuseMaterial& m) { return m.albedo * kInvPi; },
+          [&](const DiffuseMaterial& m) { return at_uv(m.albedo) * kInvPi; },
           // Energy-conserving modified Phong (Lafortune & Willems 1994):
           // k_d/pi + k_s (n+2)/(2 pi) cos^n(alpha), alpha = angle between wi and the mirror
           // direction of wo (FORMULAS.md section 6).
           [&](const PhongMaterial& m) {
             const double cos_alpha = std::max(0.0, glm::dot(wi, reflect_about(wo, n)));
             const double lobe = (m.shininess + 2.0) / (2.0 * kPi) * std::pow(cos_alpha, m.shininess);
-            return m.diffuse * kInvPi + m.specular * lobe;
+            return at_uv(m.diffuse) * kInvPi + at_uv(m.specular) * lobe;
           },
           [](const MirrorMaterial&) { return Color(0.0); },
           [](const DielectricMaterial&) { return Color(0.0); },
@@ -68,11 +71,12 @@ Color eval_brdf(const Material& material, const Vec3& wo, const Vec3& wi, const 
           // F0 = mix(0.04, base, metallic), alpha = roughness^2.
           [&](const RoughMaterial& m) {
             const double alpha = std::max(m.roughness * m.roughness, 1e-4);
-            const Color f0 = glm::mix(Color(0.04), m.base, m.metallic);
+            const Color base = at_uv(m.base);
+            const Color f0 = glm::mix(Color(0.04), base, m.metallic);
             const Vec3 h = glm::normalize(wo + wi);
             const double vh = std::max(0.0, glm::dot(wo, h));
             const Color f = f0 + (Color(1.0) - f0) * std::pow(1.0 - vh, 5.0);
-            const Color diffuse = (Color(1.0) - f) * (1.0 - m.metallic) * m.base * kInvPi;
+            const Color diffuse = (Color(1.0) - f) * (1.0 - m.metallic) * base * kInvPi;
             return diffuse + microfacet(wo, wi, n, alpha, [&](double) { return f; });
           }},
       material.model);

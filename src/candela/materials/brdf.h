@@ -7,9 +7,11 @@
 
 namespace candela {
 
+// At surface point `uv` (textured colours are evaluated there against the scene's textures).
 // wo: unit direction towards the viewer, wi: unit direction towards the light, n: unit shading
 // normal on wo's side. Returns f_r in 1/sr; 0 if wi is below the surface.
-Color eval_brdf(const Material& material, const Vec3& wo, const Vec3& wi, const Vec3& n);
+Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, const Vec3& wo,
+                const Vec3& wi, const Vec3& n);
 
 // GGX / Trowbridge-Reitz normal distribution and height-correlated Smith masking-shadowing
 // (FORMULAS.md section 6; Walter et al. 2007; Heitz 2014; pbrt-v4 convention).

@@ -14,8 +14,10 @@ struct OpenGLCoefficients {
   Color emission{0.0};  // e_cm
 };
 
-// `front`: whether the side being shaded is the front; emission leaves the front side only
-// unless the material is two-sided.
-OpenGLCoefficients opengl_coefficients(const Material& material, bool front);
+// The coefficients at surface point `uv` (textured colours are evaluated there against the
+// scene's textures). `front`: whether the side being shaded is the front; emission leaves the
+// front side only unless the material is two-sided.
+OpenGLCoefficients opengl_coefficients(const Material& material, const Scene& scene, const Vec2& uv,
+                                       bool front);
 
 }  // namespace candela

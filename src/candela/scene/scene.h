@@ -57,13 +57,15 @@ struct RenderSettings {
 
 // ---------------------------------------------------------------------------------------------
 // Textures (docs/SCENE_FORMAT.md, "Textures"): a colour that varies with the surface's uv.
-// Both kinds look up at (u Su + ou, v Sv + ov), repeating in both directions.
+// Both kinds look up at (u Su + ou, v Sv + ov), repeating in both directions. To add a kind: a
+// Type and its fields here, a case in eval_texture (materials/texture.cpp) and in read_texture
+// (scene/scene_json_textures.cpp).
 struct Texture {
   enum class Type { kChecker, kImage };
   Type type = Type::kChecker;
-  Color even{1.0};  // checker: where floor(u Su + ou) + floor(v Sv + ov) is even
-  Color odd{0.0};   // checker: where it is odd
-  int image = -1;   // image: index into Scene::texture_images
+  Color even{1.0};   // checker: where floor(u Su + ou) + floor(v Sv + ov) is even
+  Color odd{0.0};    // checker: where it is odd
+  int image = -1;    // image: index into Scene::texture_images
   std::string file;  // image: absolute path, so that each file is loaded once
   Vec2 scale{1.0};
   Vec2 offset{0.0};

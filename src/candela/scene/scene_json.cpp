@@ -87,11 +87,14 @@ const std::vector<std::string> kCommonRenderKeys = {"integrator", "spp", "time",
                                                     "seed"};
 
 // bool -> bool, number -> double, string -> string; nothing else is a setting value.
-std::optional<SettingValue> to_setting(const Json& v) {
-  if (v.is_boolean()) return SettingValue(v.get<bool>());
-  if (v.is_number()) return SettingValue(v.get<double>());
-  if (v.is_string()) return SettingValue(v.get<std::string>());
-  return std::nullopt;
+// Converts a scalar JSON value; false for arrays, objects and null. (An out parameter rather
+// than std::optional<SettingValue>, on which GCC 12 with -fsanitize warns maybe-uninitialized.)
+bool to_setting(const Json& v, SettingValue* out) {
+  if (v.is_boolean()) *out = v.get<bool>();
+  else if (v.is_number()) *out = v.get<double>();
+  else if (v.is_string()) *out = v.get<std::string>();
+  else return false;
+  return true;
 }
 
 void read_checked_settings(const Node& node, const std::vector<SettingSpec>& schema,
@@ -103,13 +106,12 @@ void read_checked_settings(const Node& node, const std::vector<SettingSpec>& sch
     const Node value = node.child(key);
     const SettingSpec& spec = *std::find_if(schema.begin(), schema.end(),
                                             [&](const SettingSpec& s) { return s.key == key; });
-    const std::optional<SettingValue> converted = to_setting(value.json());
     // A value of the wrong JSON type is checked as a value of another type, which gives the
     // schema's own description of what it expects.
-    const SettingValue checked = converted ? *converted
-                                 : spec.type == SettingSpec::Type::kString
-                                     ? SettingValue(false)
-                                     : SettingValue(std::string());
+    SettingValue checked;
+    if (!to_setting(value.json(), &checked))
+      checked = spec.type == SettingSpec::Type::kString ? SettingValue(false)
+                                                        : SettingValue(std::string());
     const std::string expected = check_setting(spec, checked);
     if (!expected.empty()) value.fail_expected(expected);
     out.values[key] = checked;
@@ -125,8 +127,8 @@ void read_unchecked_settings(const Node& node, const std::string& name, Integrat
                   name));
   for (const std::string& key : node.keys()) {
     const Node value = node.child(key);
-    if (const auto converted = to_setting(value.json())) {
-      out.values[key] = *converted;
+    if (SettingValue converted; to_setting(value.json(), &converted)) {
+      out.values[key] = converted;
       out.pointers[key] = value.pointer();
     }
   }

@@ -25,17 +25,6 @@ std::vector<std::string> material_keys(const std::string& type) {
   return keys;
 }
 
-// A reflectance above 1 creates energy; it is allowed (some tests want it) but rarely meant.
-Color reflectance_or(const Node& node, const char* key, const Color& fallback) {
-  const Color c = node.colour_or(key, fallback);
-  if (max_component(c) > 1.0)
-    node.child(key).warn(
-        fmt::format("{} {} is above 1: the surface reflects more light than it "
-                    "receives",
-                    key, found_text(node.child(key).json())));
-  return c;
-}
-
 ConductorMaterial read_conductor(const Node& node) {
   ConductorMaterial c;
   const bool has_eta = node.has("eta"), has_k = node.has("k"), has_preset = node.has("preset");
@@ -65,30 +54,32 @@ ConductorMaterial read_conductor(const Node& node) {
   return c;
 }
 
-MaterialModel read_model(const Node& node, const std::string& type) {
+// Colours that take a texture (docs/SCENE_FORMAT.md, "Textures") are read with
+// colour_param_or / reflectance_param_or (scene_json_textures.cpp).
+MaterialModel read_model(const Node& node, const std::string& type, Scene& scene) {
   if (type == "diffuse") {
     DiffuseMaterial d;
-    d.albedo = reflectance_or(node, "albedo", d.albedo);
+    d.albedo = reflectance_param_or(node, "albedo", d.albedo, scene);
     return d;
   }
   if (type == "phong") {
     PhongMaterial p;
-    p.ambient = node.colour_or("ambient", p.ambient);
-    p.diffuse = node.colour_or("diffuse", p.diffuse);
-    p.specular = node.colour_or("specular", p.specular);
+    p.ambient = colour_param_or(node, "ambient", p.ambient, scene);
+    p.diffuse = colour_param_or(node, "diffuse", p.diffuse, scene);
+    p.specular = colour_param_or(node, "specular", p.specular, scene);
     p.shininess = node.number_or("shininess", p.shininess, at_least(0.0));
-    p.reflect = node.colour_or("reflect", p.reflect);
+    p.reflect = colour_param_or(node, "reflect", p.reflect, scene);
     return p;
   }
   if (type == "mirror") {
     MirrorMaterial m;
-    m.reflectance = reflectance_or(node, "reflectance", m.reflectance);
+    m.reflectance = reflectance_param_or(node, "reflectance", m.reflectance, scene);
     return m;
   }
   if (type == "dielectric") {
     DielectricMaterial d;
     d.ior = node.number_or("ior", d.ior, greater_than(0.0));
-    d.tint = node.colour_or("tint", d.tint);
+    d.tint = colour_param_or(node, "tint", d.tint, scene);
     d.absorption = node.colour_or("absorption", d.absorption);
     if (const auto f = node.optional("fresnel"))
       d.fresnel = f->choice({"exact", "schlick"}, "Fresnel mode") == "schlick"
@@ -98,7 +89,7 @@ MaterialModel read_model(const Node& node, const std::string& type) {
   }
   if (type == "conductor") return read_conductor(node);
   RoughMaterial r;  // "rough": the type was checked against kMaterialTypes
-  r.base = reflectance_or(node, "base", r.base);
+  r.base = reflectance_param_or(node, "base", r.base, scene);
   r.roughness = node.number_or("roughness", r.roughness, closed(0.0, 1.0));
   r.metallic = node.number_or("metallic", r.metallic, closed(0.0, 1.0));
   return r;
@@ -118,7 +109,7 @@ void read_materials(const Node& node, Scene& scene) {
     m.check_keys(material_keys(type));
     Material material;
     material.name = name;
-    material.model = read_model(m, type);
+    material.model = read_model(m, type, scene);
     material.emission = m.colour_or("emission", material.emission);
     material.two_sided = m.boolean_or("two_sided", material.two_sided);
     scene.materials.push_back(std::move(material));

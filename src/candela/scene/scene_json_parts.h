@@ -12,6 +12,16 @@ namespace candela::scene_json {
 // "materials": an object of name -> {type, ...}; appends to scene.materials in file order.
 void read_materials(const Node& node, Scene& scene);
 
+// A material colour `key` of `material`: [r, g, b] or a texture object (appended to
+// scene.textures; its image file read into scene.texture_images unless already there).
+// `fallback` if the key is absent.
+ColorParam colour_param_or(const Node& material, const char* key, const ColorParam& fallback,
+                           Scene& scene);
+// The same for a reflectance, with a warning for values above 1 (they create energy; allowed,
+// since some tests want them, but rarely meant).
+ColorParam reflectance_param_or(const Node& material, const char* key, const ColorParam& fallback,
+                                Scene& scene);
+
 // "lights": an array of {type, ...}.
 void read_lights(const Node& node, Scene& scene);
 

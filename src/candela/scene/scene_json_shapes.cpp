@@ -118,6 +118,26 @@ std::vector<Vec3> read_points(const Node& node, std::string_view what) {
   return points;
 }
 
+// Texture coordinates of a polygon (docs/SCENE_FORMAT.md, "Texture coordinates"): its vertices
+// in the plane's basis s = the unit first edge v0 -> v1, t = n x s (right-handed with the front
+// normal n, so the polygon is counter-clockwise in (u, v) as seen from its front), each
+// coordinate mapped linearly onto [0, 1] over the polygon's extent along it.
+std::vector<Vec2> polygon_uvs(const std::vector<Vec3>& points, const Vec3& normal) {
+  const Vec3 s = glm::normalize(points[1] - points[0]);
+  const Vec3 t = glm::cross(normal, s);
+  std::vector<Vec2> st(points.size());
+  Vec2 lo(kInfinity), hi(-kInfinity);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3 d = points[i] - points[0];
+    st[i] = Vec2(glm::dot(d, s), glm::dot(d, t));
+    lo = glm::min(lo, st[i]);
+    hi = glm::max(hi, st[i]);
+  }
+  // A polygon that triangulated has a non-zero extent along both axes of its plane.
+  for (Vec2& p : st) p = (p - lo) / (hi - lo);
+  return st;
+}
+
 TriangleMeshShape read_polygon(const Node& shape, bool quad) {
   const Node vertices = shape.required("vertices");
   const std::vector<Vec3> points =
@@ -133,6 +153,8 @@ TriangleMeshShape read_polygon(const Node& shape, bool quad) {
   TriangleMeshShape mesh;
   mesh.positions = points;
   mesh.triangles = t.triangles;
+  mesh.uvs = quad ? std::vector<Vec2>{{0.0, 0.0}, {1.0, 0.0}, {1.0, 1.0}, {0.0, 1.0}}
+                  : polygon_uvs(points, t.normal);
   return mesh;
 }
 

@@ -158,7 +158,7 @@ ObjMesh load_obj(const std::string& path) {
     if (!mtl.diffuse_texname.empty()) textured.push_back(mtl.name);
   }
   if (!textured.empty())
-    log_warning("{}: textures are not supported yet; map_Kd of {} ignored", path,
+    log_warning("{}: MTL textures are not read yet; map_Kd of {} ignored", path,
                 fmt::join(textured, ", "));
 
   MeshBuilder builder(attrib, path);

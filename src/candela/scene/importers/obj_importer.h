@@ -9,7 +9,7 @@
 //   Ka -> phong.ambient, Kd -> phong.diffuse, Ks -> phong.specular, Ns -> phong.shininess,
 //   Ke -> emission; illum 3..7 ("reflection: ray trace on" in the MTL specification) ->
 //   phong.reflect = Ks; illum 4, 6 or 7 with an Ni other than 1 -> dielectric with ior = Ni
-//   (and tint = Tf where Tf is given and not black). Textures (map_Kd, ...) are not supported yet:
+//   (and tint = Tf where Tf is given and not black). MTL textures (map_Kd, ...) are not read yet:
 //   one warning per file names the materials that have them. Negative colours are clamped to 0.
 #pragma once
 

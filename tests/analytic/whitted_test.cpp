@@ -206,6 +206,29 @@ TEST(WhittedClosedForms, BeerLambertInsideTheSlab) {
   EXPECT_NEAR(c.g, le * (1 - F) * (1 - F), 1e-12);
 }
 
+TEST(WhittedClosedForms, HighlightSeenInAMirrorUsesTheReflectedRayAsViewer) {
+  // Orthographic camera along -z onto a 45-degree mirror (normal (0,1,1)/sqrt2): the reflected
+  // ray goes along +y and meets a Phong quad at y = 2 facing -y, lit by a directional light.
+  // The viewer of that hit is -(reflected direction) = (0,-1,0) (Whitted 1980), not the eye.
+  const double kd = 0.3, ks = 0.5, shininess = 10;
+  const std::string json = fmt::format(
+      R"({{"camera": {{"type": "orthographic", "position": [0, 0, 1], "look_at": [0, 0, 0],
+           "height": 0.3, "resolution": [3, 3]}},
+          "render": {{"integrator": "whitted", "spp": 1}}, "ambient": [0, 0, 0],
+          "materials": {{"m": {{"type": "mirror", "reflectance": [1, 1, 1]}},
+                         "p": {{"type": "phong", "ambient": [0, 0, 0], "diffuse": [{0}, {0}, {0}],
+                                "specular": [{1}, {1}, {1}], "shininess": {2}}}}},
+          "lights": [{{"type": "directional", "direction": [0, 1, -1], "intensity": [1, 1, 1]}}],
+          "shapes": [
+            {{"type": "quad", "vertices": [[-2, 1, -1], [2, 1, -1], [2, -1, 1], [-2, -1, 1]], "material": "m"}},
+            {{"type": "quad", "vertices": [[-5, 2, -5], [5, 2, -5], [5, 2, 5], [-5, 2, 5]], "material": "p"}}]}})",
+      kd, ks, shininess);
+  const Vec3 n(0, -1, 0), l = glm::normalize(Vec3(0, -1, 1)), v(0, -1, 0);
+  const double spec = std::pow(glm::dot(n, glm::normalize(l + v)), shininess);
+  const double expected = kd * glm::dot(n, l) + ks * spec;
+  EXPECT_NEAR(render(json).result.film->pixel(1, 1).g, expected, 1e-12);
+}
+
 // A scene with only local (non-specular) materials: every kind of light and an emitter.
 const char* kLocalScene = R"({
   "camera": {"position": [0, 1.5, 5], "look_at": [0, 0.5, 0], "fov": 45, "resolution": [48, 36]},

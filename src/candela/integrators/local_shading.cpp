@@ -69,16 +69,22 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
 }
 
 Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
-                         std::vector<ShadowRayRecord>* shadow_log) const {
+                         std::vector<ShadowRayRecord>* shadow_log, bool secondary) const {
   const Material& material = scene_.materials[hit.material];
   const bool brdf = settings_.model == LocalSettings::Model::kBrdf;
   const Vec3 n = facing_normal(hit);
   const Vec3 n_toward_eye = hit.front_face ? hit.n_geo : -hit.n_geo;
   const Vec3 wo = -ray.direction;
-  const Vec3 v = brdf || settings_.local_viewer ? glm::normalize(camera_.position() - hit.p)
-                                                : camera_.infinite_viewer_direction();
+  const Vec3 v = secondary ? wo
+                 : brdf || settings_.local_viewer ? glm::normalize(camera_.position() - hit.p)
+                                                  : camera_.infinite_viewer_direction();
   const OpenGLCoefficients k = opengl_coefficients(material, scene_, hit.uv, hit.front_face);
   Color c = brdf ? k.emission : opengl_base_term(k, scene_.ambient);
+  // A surface with no local response (a mirror or glass: k_a = k_d = k_s = 0, or a delta BRDF)
+  // needs no light terms and no shadow rays.
+  const bool responds = brdf ? !is_perfectly_specular(material)
+                             : !(is_black(k.ambient) && is_black(k.diffuse) && is_black(k.specular));
+  if (!responds) return c;
   for (size_t i = 0; i < lights_.size(); ++i) {
     // The point standing for an emissive shape does not light that shape itself (a convex or
     // flat emitter cannot; DESIGN.md section 3).

@@ -48,8 +48,10 @@ class LocalShader {
   // The unclamped local term at `hit` seen along `ray`. `pattern` decorrelates the stratified
   // emitter samples between shading points. Adds the shadow rays traced to *rays_traced and, if
   // `shadow_log` is given, records each of them.
+  // `secondary`: the ray is a reflected or refracted one, whose viewer is along the ray
+  // (Whitted 1980), not the eye.
   Color shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
-              std::vector<ShadowRayRecord>* shadow_log = nullptr) const;
+              std::vector<ShadowRayRecord>* shadow_log = nullptr, bool secondary = false) const;
 
   // The normal on the side the ray arrived from, as the local term uses it (two-sided lighting).
   Vec3 facing_normal(const Hit& hit) const;

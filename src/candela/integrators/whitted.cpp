@@ -109,7 +109,8 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   // Decorrelate the area-light samples of different nodes of one pixel's tree.
   const auto node_pattern = static_cast<uint32_t>(
       hash_combine(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind)));
-  Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr);
+  Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
+                           kind != RayTreeNode::Kind::kPrimary);
   // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
   Color transmittance(1.0);
   if (const auto* d = std::get_if<DielectricMaterial>(&material.model); d && !hit->front_face)

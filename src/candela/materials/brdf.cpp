@@ -8,6 +8,13 @@
 
 namespace candela {
 
+bool is_perfectly_specular(const Material& material) {
+  if (std::holds_alternative<MirrorMaterial>(material.model)) return true;
+  if (std::holds_alternative<DielectricMaterial>(material.model)) return true;
+  if (const auto* c = std::get_if<ConductorMaterial>(&material.model)) return c->roughness <= 0.0;
+  return false;
+}
+
 double ggx_d(double cos_theta_h, double alpha) {
   // D(h) = alpha^2 / (pi cos^4 (alpha^2 + tan^2)^2) = alpha^2 / (pi (cos^2 (alpha^2 - 1) + 1)^2)
   if (cos_theta_h <= 0.0) return 0.0;

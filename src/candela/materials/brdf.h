@@ -13,6 +13,10 @@ namespace candela {
 Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, const Vec3& wo,
                 const Vec3& wi, const Vec3& n);
 
+// True for materials whose BSDF is a delta distribution only (mirror, dielectric, smooth
+// conductor): eval_brdf is 0 for them.
+bool is_perfectly_specular(const Material& material);
+
 // GGX / Trowbridge-Reitz normal distribution and height-correlated Smith masking-shadowing
 // (FORMULAS.md section 6; Walter et al. 2007; Heitz 2014; pbrt-v4 convention).
 double ggx_d(double cos_theta_h, double alpha);

@@ -42,4 +42,14 @@ uint64_t raw_trace_tiles_parallel(const Accel& accel, const PrimaryRays& primary
   return hits;
 }
 
+uint64_t raw_trace_tiles_parallel_single(const Accel& accel, const PrimaryRays& primary) {
+  std::atomic<uint64_t> hits{0};
+  parallel_for(primary.tile_count(), [&](int i) {
+    const int begin = primary.tile_begin[i], end = primary.tile_begin[i + 1];
+    hits += raw_trace_single(accel, std::span(primary.rays.data() + begin,
+                                              static_cast<size_t>(end - begin)));
+  });
+  return hits;
+}
+
 }  // namespace candela::bench

@@ -17,5 +17,7 @@ uint64_t raw_trace_single(const Accel& accel, std::span<const Ray> rays);
 uint64_t raw_trace_packets(const Accel& accel, std::span<const Ray> rays);
 // Every tile of `primary` as packets of 16, tiles in parallel.
 uint64_t raw_trace_tiles_parallel(const Accel& accel, const PrimaryRays& primary);
+// The same, one ray at a time (rtcIntersect1), tiles in parallel.
+uint64_t raw_trace_tiles_parallel_single(const Accel& accel, const PrimaryRays& primary);
 
 }  // namespace candela::bench

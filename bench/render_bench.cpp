@@ -52,7 +52,7 @@ void BM_LocalRender(benchmark::State& state, SceneId id, bool shadows) {
   render_loop();  // touches every page of loop_film once
 
   double local_rays = 0.0, local_s = 0.0, raw_rays = 0.0, raw_s = 0.0, loop_rays = 0.0,
-         loop_s = 0.0;
+         loop_s = 0.0, raw1_s = 0.0;
   for (auto _ : state) {
     RenderControl control;
     control.spp = 1;
@@ -69,12 +69,19 @@ void BM_LocalRender(benchmark::State& state, SceneId id, bool shadows) {
     benchmark::DoNotOptimize(raw_trace_tiles_parallel(*s.accel, s.primary));
     raw_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     raw_rays += static_cast<double>(s.primary.rays.size());
+
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(raw_trace_tiles_parallel_single(*s.accel, s.primary));
+    raw1_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count();
   }
+  const double raw1_rate = raw_rays / raw1_s;  // same rays, one rtcIntersect1 each
   const double local_rate = local_rays / local_s, raw_rate = raw_rays / raw_s;
   const double loop_rate = loop_rays / loop_s;
   state.counters["rays/s"] = benchmark::Counter(local_rays, benchmark::Counter::kIsRate);
   state.counters["raw_rays/s"] = raw_rate;
   state.counters["local/raw"] = local_rate / raw_rate;
+  state.counters["raw1_rays/s"] = raw1_rate;
+  state.counters["local/raw1"] = local_rate / raw1_rate;
   state.counters["loop_rays/s"] = loop_rate;
   state.counters["loop/raw"] = loop_rate / raw_rate;
   state.counters["rays/px"] = local_rays / static_cast<double>(state.iterations()) /
@@ -84,10 +91,10 @@ void BM_LocalRender(benchmark::State& state, SceneId id, bool shadows) {
   std::fputs(
       fmt::format("candela_bench: {} shadows {}, {} threads: local {:.3f} Mrays/s, raw "
                   "Embree {:.3f} Mrays/s, local/raw = {:.1f} % (render() alone "
-                  "{:.1f} %)\n",
+                  "{:.1f} %); raw Embree single rays {:.3f} Mrays/s, local/raw1 = {:.1f} %\n",
                   s.name, shadows ? "on" : "off", threads == 0 ? hardware_threads() : threads,
                   local_rate * 1e-6, raw_rate * 1e-6, 100.0 * local_rate / raw_rate,
-                  100.0 * loop_rate / raw_rate)
+                  100.0 * loop_rate / raw_rate, raw1_rate * 1e-6, 100.0 * local_rate / raw1_rate)
           .c_str(),
       stdout);
 }

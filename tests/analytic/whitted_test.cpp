@@ -14,6 +14,8 @@
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
 
+#include <nlohmann/json.hpp>
+
 namespace candela {
 namespace {
 
@@ -326,6 +328,49 @@ TEST(WhittedRayTree, EveryNodeIsItsLocalTermPlusWeightedChildren) {
   EXPECT_EQ(root.radiance, c);
   EXPECT_GT(nodes, 5);
   EXPECT_EQ(rays >= static_cast<uint64_t>(nodes), true);
+}
+
+// Every node of a JSON ray tree: radiance = transmittance * (local + k_r L_r + k_t L_t). Returns
+// the deepest depth seen and counts the kinds of children.
+int check_json_node(const nlohmann::json& n, int* reflected, int* refracted) {
+  const auto v = [](const nlohmann::json& a) { return Color(a[0], a[1], a[2]); };
+  Color sum = n["hit"].get<bool>() ? v(n["local"]) : v(n["background"]);
+  int deepest = n["depth"];
+  for (const auto& c : n["children"]) {
+    const bool refl = c["kind"] == "reflected";
+    (refl ? *reflected : *refracted)++;
+    sum += (refl ? v(n["k_r"]) : v(n["k_t"])) * v(c["radiance"]);
+    deepest = std::max(deepest, check_json_node(c, reflected, refracted));
+  }
+  sum *= v(n["transmittance"]);
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(v(n["radiance"])[i], sum[i], 1e-9 * (1 + sum[i]));
+  return deepest;
+}
+
+TEST(WhittedRayTree, GlassSphereOfWhitted1980) {
+  // scenes/whitted_1980.json: find a pixel whose primary ray hits the glass sphere; its tree
+  // has reflected and refracted children down to the depth limit, and sums to the pixel.
+  const std::string path = std::string(CANDELA_SOURCE_DIR) + "/scenes/whitted_1980.json";
+  const Scene scene = load_scene(path);
+  RenderControl control;
+  const RenderResult r = render_scene(scene, control);
+  const int max_depth = scene.render.max_depth.value_or(8);
+  bool found = false;
+  for (int x = 0; x < scene.camera.width && !found; x += 4) {
+    const int y = scene.camera.height * 3 / 8;
+    const auto e = r.prepared->explain_pixel(x, y);
+    const auto tree = nlohmann::json::parse(e->json);
+    if (!tree["hit"].get<bool>() || tree["material"] != "glass") continue;
+    found = true;
+    int reflected = 0, refracted = 0;
+    const int deepest = check_json_node(tree, &reflected, &refracted);
+    EXPECT_GT(reflected, 0);
+    EXPECT_GT(refracted, 0);
+    EXPECT_EQ(deepest, max_depth - 1) << "pixel " << x << "," << y;  // reaches the limit, no deeper
+    const Color root(tree["radiance"][0], tree["radiance"][1], tree["radiance"][2]);
+    EXPECT_EQ(clamp01(root), r.film->pixel(x, y));
+  }
+  EXPECT_TRUE(found);
 }
 
 }  // namespace

@@ -46,8 +46,8 @@ uint64_t raw_trace_tiles_parallel_single(const Accel& accel, const PrimaryRays& 
   std::atomic<uint64_t> hits{0};
   parallel_for(primary.tile_count(), [&](int i) {
     const int begin = primary.tile_begin[i], end = primary.tile_begin[i + 1];
-    hits += raw_trace_single(accel, std::span(primary.rays.data() + begin,
-                                              static_cast<size_t>(end - begin)));
+    hits += raw_trace_single(
+        accel, std::span(primary.rays.data() + begin, static_cast<size_t>(end - begin)));
   });
   return hits;
 }

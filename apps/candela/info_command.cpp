@@ -3,9 +3,9 @@
 #include <cstdio>
 #include <map>
 
-#include "commands.h"
 #include "candela/geometry/accel.h"
 #include "candela/scene/scene_json.h"
+#include "commands.h"
 
 namespace candela::cli {
 
@@ -36,25 +36,36 @@ int run_info(const InfoOptions& o) {
   const Bounds3 b = scene_bounds(scene);
   const CameraDesc& c = scene.camera;
   std::printf("%s", fmt::format("scene      {}\n", scene.path).c_str());
-  std::printf("%s", fmt::format("shapes     {} ({})\n", scene.shapes.size(), list(shape_types)).c_str());
-  std::printf("%s", fmt::format("triangles  {}\nspheres    {}\n", scene_triangle_count(scene), spheres).c_str());
+  std::printf("%s",
+              fmt::format("shapes     {} ({})\n", scene.shapes.size(), list(shape_types)).c_str());
+  std::printf(
+      "%s",
+      fmt::format("triangles  {}\nspheres    {}\n", scene_triangle_count(scene), spheres).c_str());
   std::printf("%s", fmt::format("lights     {} ({}), emissive materials {}\n", scene.lights.size(),
-                                list(light_types), emissive).c_str());
-  std::printf("%s", fmt::format("materials  {} ({})\n", scene.materials.size(), list(material_types)).c_str());
+                                list(light_types), emissive)
+                        .c_str());
+  std::printf(
+      "%s",
+      fmt::format("materials  {} ({})\n", scene.materials.size(), list(material_types)).c_str());
   std::printf("%s", fmt::format("bounds     [{:.6g}, {:.6g}, {:.6g}] .. [{:.6g}, {:.6g}, {:.6g}]\n",
-                                b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z).c_str());
-  std::printf("%s", fmt::format("camera     {} at [{:.6g}, {:.6g}, {:.6g}] looking at [{:.6g}, {:.6g}, {:.6g}], "
-                                "{}, {}x{}\n",
-                                c.type == CameraDesc::Type::kPerspective ? "perspective" : "orthographic",
-                                c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y,
-                                c.look_at.z,
-                                c.type == CameraDesc::Type::kPerspective
-                                    ? fmt::format("fov {:.6g} deg", c.fov_deg)
-                                    : fmt::format("height {:.6g}", c.ortho_height),
-                                c.width, c.height).c_str());
-  std::printf("%s", fmt::format("render     integrator {}, spp {}, seed {}\n", scene.render.integrator,
-                                scene.render.spp ? std::to_string(*scene.render.spp) : "default",
-                                scene.render.seed).c_str());
+                                b.lo.x, b.lo.y, b.lo.z, b.hi.x, b.hi.y, b.hi.z)
+                        .c_str());
+  std::printf(
+      "%s",
+      fmt::format("camera     {} at [{:.6g}, {:.6g}, {:.6g}] looking at [{:.6g}, {:.6g}, {:.6g}], "
+                  "{}, {}x{}\n",
+                  c.type == CameraDesc::Type::kPerspective ? "perspective" : "orthographic",
+                  c.position.x, c.position.y, c.position.z, c.look_at.x, c.look_at.y, c.look_at.z,
+                  c.type == CameraDesc::Type::kPerspective
+                      ? fmt::format("fov {:.6g} deg", c.fov_deg)
+                      : fmt::format("height {:.6g}", c.ortho_height),
+                  c.width, c.height)
+          .c_str());
+  std::printf("%s",
+              fmt::format("render     integrator {}, spp {}, seed {}\n", scene.render.integrator,
+                          scene.render.spp ? std::to_string(*scene.render.spp) : "default",
+                          scene.render.seed)
+                  .c_str());
   return 0;
 }
 

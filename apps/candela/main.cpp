@@ -1,17 +1,18 @@
 // candela: one scene file, every classic lighting algorithm.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <CLI/CLI.hpp>
 
 #include <cstdio>
 
-#include "commands.h"
 #include "candela/core/error.h"
 #include "candela/integrators/integrator.h"
+#include "commands.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{fmt::format("candela: a renderer in which one scene renders with every classic "
-                           "lighting algorithm.\nIntegrators: {}",
-                           candela::known_integrator_names())};
+  CLI::App app{
+      fmt::format("candela: a renderer in which one scene renders with every classic "
+                  "lighting algorithm.\nIntegrators: {}",
+                  candela::known_integrator_names())};
   app.require_subcommand(1);
   candela::cli::RenderOptions render;
   candela::cli::InfoOptions info;
@@ -31,7 +32,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("integrators")) {
       for (const auto& i : candela::integrator_registry())
         std::printf("%s\n", names_only ? i.name.c_str()
-                                        : fmt::format("{:10} {}", i.name, i.summary).c_str());
+                                       : fmt::format("{:10} {}", i.name, i.summary).c_str());
     }
   } catch (const candela::InputError& e) {
     std::fprintf(stderr, "candela: error: %s\n", e.what());

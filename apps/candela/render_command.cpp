@@ -6,7 +6,6 @@
 #include <cstring>
 #include <filesystem>
 
-#include "commands.h"
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
@@ -15,6 +14,7 @@
 #include "candela/film/image_io.h"
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
+#include "commands.h"
 
 namespace candela::cli {
 
@@ -41,7 +41,8 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--max-depth", o.max_depth, "maximum path depth")->check(CLI::Range(-1, 1 << 20));
   cmd->add_option("--seed", o.seed, "random seed");
   cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE, e.g. local.shadows=true");
-  cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")
+      ->check(CLI::NonNegativeNumber);
   cmd->add_option("--exposure", o.exposure, "exposure in stops for PNG output");
   cmd->add_flag("-q,--quiet", o.quiet, "no progress output");
   cmd->add_option("--ray-tree", o.ray_tree, "print the ray tree of pixel X,Y (whitted)")
@@ -68,8 +69,8 @@ int run_render(const RenderOptions& o) {
     throw InputError("--ray-tree-json needs --ray-tree X,Y");
   if (!o.ray_tree.empty()) {
     if (!info.has_ray_tree)
-      throw InputError(fmt::format("--ray-tree: integrator '{}' builds no ray tree; use -i whitted",
-                                   info.name));
+      throw InputError(
+          fmt::format("--ray-tree: integrator '{}' builds no ray tree; use -i whitted", info.name));
     if (o.ray_tree[0] < 0 || o.ray_tree[0] >= scene.camera.width || o.ray_tree[1] < 0 ||
         o.ray_tree[1] >= scene.camera.height)
       throw InputError(fmt::format("--ray-tree {},{}: outside the {}x{} image", o.ray_tree[0],
@@ -91,8 +92,8 @@ int run_render(const RenderOptions& o) {
     std::unique_ptr<ProgressReporter> progress;
     if (!o.quiet)
       progress = std::make_unique<ProgressReporter>(
-          control, fmt::format("{} {}x{}", scene.render.integrator, scene.camera.width,
-                               scene.camera.height),
+          control,
+          fmt::format("{} {}x{}", scene.render.integrator, scene.camera.width, scene.camera.height),
           terminal);
     result = render_scene(scene, control);
     if (progress) progress->finish();
@@ -108,21 +109,23 @@ int run_render(const RenderOptions& o) {
     const auto tree = result.prepared->explain_pixel(o.ray_tree[0], o.ray_tree[1]);
     const Color film_value = result.film->pixel(o.ray_tree[0], o.ray_tree[1]);
     std::printf("%s", tree->text.c_str());
-    std::printf("%s", fmt::format("pixel ({}, {}) in the image = {:.6g} {:.6g} {:.6g} (mean of {} "
-                                  "samples)\n",
-                                  o.ray_tree[0], o.ray_tree[1], film_value.r, film_value.g,
-                                  film_value.b,
-                                  result.film->sample_count(o.ray_tree[0], o.ray_tree[1]))
-                          .c_str());
+    std::printf("%s",
+                fmt::format("pixel ({}, {}) in the image = {:.6g} {:.6g} {:.6g} (mean of {} "
+                            "samples)\n",
+                            o.ray_tree[0], o.ray_tree[1], film_value.r, film_value.g, film_value.b,
+                            result.film->sample_count(o.ray_tree[0], o.ray_tree[1]))
+                    .c_str());
     if (!o.ray_tree_json.empty()) {
       std::FILE* f = std::fopen(o.ray_tree_json.c_str(), "w");
       if (!f || std::fputs(tree->json.c_str(), f) < 0)
-        throw InputError(fmt::format("cannot write '{}': {}", o.ray_tree_json, std::strerror(errno)));
+        throw InputError(
+            fmt::format("cannot write '{}': {}", o.ray_tree_json, std::strerror(errno)));
       std::fclose(f);
     }
   }
   const uint64_t done = result.film->total_samples();
-  const uint64_t total = static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
+  const uint64_t total =
+      static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
   if (result.interrupted) {
     log_warning("interrupted: wrote '{}' with {} of {} samples ({:.1f}%)", output, done, total,
                 100.0 * done / std::max<uint64_t>(total, 1));

@@ -60,7 +60,9 @@ struct Scene {
   Options opt;
 };
 
-inline std::string js(const V& v) { return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z); }
+inline std::string js(const V& v) {
+  return fmt::format("[{:.17g}, {:.17g}, {:.17g}]", v.x, v.y, v.z);
+}
 
 // The scene in the format of DESIGN.md section 2.
 // Emissive spheres light the scene as point lights at their centres with intensity
@@ -87,22 +89,29 @@ inline std::string to_json(const Scene& s) {
         x.two_sided_emission);
   for (const Light& x : s.lights) {
     if (x.emitter_sphere >= 0) continue;
-    std::string pos = x.type == "directional" ? "" : fmt::format("\"position\": {}, ", js(x.position));
-    std::string att = x.type == "directional" ? "" : fmt::format(", \"attenuation\": {}", js(x.att));
+    std::string pos =
+        x.type == "directional" ? "" : fmt::format("\"position\": {}, ", js(x.position));
+    std::string att =
+        x.type == "directional" ? "" : fmt::format(", \"attenuation\": {}", js(x.att));
     std::string dir = x.type == "point" ? "" : fmt::format("\"direction\": {}, ", js(x.direction));
-    std::string spot = x.type == "spot" ? fmt::format(", \"cutoff\": {:.17g}, \"exponent\": {:.17g}",
-                                                      x.cutoff, x.exponent) : "";
-    l += fmt::format("{}{{\"type\": \"{}\", {}{}\"intensity\": {}, \"ambient\": {}, \"specular\": {}{}{}}}",
-                     l.empty() ? "" : ", ", x.type, pos, dir, js(x.diffuse), js(x.ambient),
-                     js(x.specular), att, spot);
+    std::string spot =
+        x.type == "spot"
+            ? fmt::format(", \"cutoff\": {:.17g}, \"exponent\": {:.17g}", x.cutoff, x.exponent)
+            : "";
+    l += fmt::format(
+        "{}{{\"type\": \"{}\", {}{}\"intensity\": {}, \"ambient\": {}, \"specular\": {}{}{}}}",
+        l.empty() ? "" : ", ", x.type, pos, dir, js(x.diffuse), js(x.ambient), js(x.specular), att,
+        spot);
   }
   for (const Sphere& x : s.spheres)
-    sh += fmt::format("{}{{\"type\": \"sphere\", \"center\": {}, \"radius\": {:.17g}, \"material\": \"{}\"}}",
-                      sh.empty() ? "" : ", ", js(x.c), x.r, s.mats[x.mat].name);
+    sh += fmt::format(
+        "{}{{\"type\": \"sphere\", \"center\": {}, \"radius\": {:.17g}, \"material\": \"{}\"}}",
+        sh.empty() ? "" : ", ", js(x.c), x.r, s.mats[x.mat].name);
   for (const Quad& q : s.quads)
-    sh += fmt::format("{}{{\"type\": \"quad\", \"vertices\": [{}, {}, {}, {}], \"material\": \"{}\"}}",
-                      sh.empty() ? "" : ", ", js(q.v0), js(q.v0 + q.e1), js(q.v0 + q.e1 + q.e2),
-                      js(q.v0 + q.e2), s.mats[q.mat].name);
+    sh += fmt::format(
+        "{}{{\"type\": \"quad\", \"vertices\": [{}, {}, {}, {}], \"material\": \"{}\"}}",
+        sh.empty() ? "" : ", ", js(q.v0), js(q.v0 + q.e1), js(q.v0 + q.e1 + q.e2), js(q.v0 + q.e2),
+        s.mats[q.mat].name);
   return fmt::format(
       "{{\"camera\": {{\"type\": \"perspective\", \"position\": {}, \"look_at\": {}, \"up\": {}, "
       "\"fov\": {:.17g}, \"resolution\": [{}, {}]}}, "
@@ -166,15 +175,17 @@ inline void camera_ray(const Scene& s, int x, int y, V& o, V& d) {
   d = glm::normalize(f + nx * th * aspect * r + ny * th * u);
 }
 
-inline double dotp(const V& a, const V& b) { return std::max(glm::dot(a, b), 0.0); }
+inline double dotp(const V& a, const V& b) {
+  return std::max(glm::dot(a, b), 0.0);
+}
 
 // c = e + a_cm a_cs + sum_i att_i spot_i [a_cm a_cl + (n.l)+ d_cm d_cl + f_i (n.h)+^s s_cm s_cl]
 inline V opengl(const Scene& s, const RefHit& hit, const V& ray_d) {
   const Mat& m = s.mats[hit.mat];
   const bool back = glm::dot(hit.n, ray_d) > 0;
   const V n = back && s.opt.two_sided ? -hit.n : hit.n;
-  const V view = s.opt.local_viewer ? glm::normalize(s.eye - hit.p)
-                                    : -glm::normalize(s.look - s.eye);
+  const V view =
+      s.opt.local_viewer ? glm::normalize(s.eye - hit.p) : -glm::normalize(s.look - s.eye);
   V c = (back && !m.two_sided_emission ? V(0.0) : m.emission) + m.ka * s.global_ambient;
   for (const Light& L : s.lights) {
     if (L.emitter_sphere >= 0 && L.emitter_sphere == hit.sphere) continue;  // no self-lighting

@@ -83,7 +83,8 @@ TEST(LocalRender, SpotLightInsideAndOutsideTheCone) {
       ref::camera_ray(s, x, y, o, d);
       const auto hit = ref::trace(s, o, d);
       if (!hit || hit->mat != 0) continue;
-      const double cs = glm::dot(glm::normalize(hit->p - spot.position), glm::normalize(spot.direction));
+      const double cs =
+          glm::dot(glm::normalize(hit->p - spot.position), glm::normalize(spot.direction));
       (cs >= std::cos(radians(25.0)) ? inside : outside)++;
     }
   EXPECT_GT(inside, 50);
@@ -189,10 +190,11 @@ TEST(LocalRender, ShadowsLeaveOnlyAmbient) {
       if (!hit || hit->mat != 0) continue;
       V so = hit->p, sd = glm::normalize(l.position - hit->p);
       const auto blocker = ref::trace(s, so + 1e-6 * sd, sd);
-      const bool blocked = blocker && blocker->t < glm::length(l.position - hit->p) &&
-                           blocker->edge_distance > 1e-6;
+      const bool blocked =
+          blocker && blocker->t < glm::length(l.position - hit->p) && blocker->edge_distance > 1e-6;
       if (!blocked) {
-        for (int c = 0; c < 3; ++c) EXPECT_NEAR(shadowed->pixel(x, y)[c], lit->pixel(x, y)[c], 1e-12);
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(shadowed->pixel(x, y)[c], lit->pixel(x, y)[c], 1e-12);
         continue;
       }
       ++in_shadow;

@@ -94,8 +94,10 @@ TEST(SpecularSplit, DielectricReflectedPlusTransmittedIsOne) {
     // From inside beyond the critical angle asin(1/1.5): total internal reflection.
     const bool tir = !hit.front_face && sin_o > 1.0 / 1.5;
     ASSERT_EQ(s.total_internal_reflection, tir);
-    if (tir) ASSERT_EQ(s.k_r.r, 1.0);
-    else ASSERT_NEAR(s.fresnel, fresnel_dielectric(hit.front_face ? cos_o : -cos_o, 1.5), 1e-15);
+    if (tir)
+      ASSERT_EQ(s.k_r.r, 1.0);
+    else
+      ASSERT_NEAR(s.fresnel, fresnel_dielectric(hit.front_face ? cos_o : -cos_o, 1.5), 1e-15);
   }
 }
 
@@ -132,12 +134,13 @@ TEST(WhittedClosedForms, MirrorFacingAnEmitterGivesReflectanceTimesRadiance) {
 // ray tree of the centre pixel is a chain: L = L_e sum_{k < D} r^k for depth limit D.
 std::string mirrors(double r, double le, int max_depth, double min_weight) {
   return ortho_scene(
-      fmt::format(R"("m": {{"type": "mirror", "reflectance": [{0}, {0}, {0}], "emission": [{1}, {1}, {1}]}})",
-                  r, le),
+      fmt::format(
+          R"("m": {{"type": "mirror", "reflectance": [{0}, {0}, {0}], "emission": [{1}, {1}, {1}]}})",
+          r, le),
       R"({"type": "quad", "vertices": [[-5, -5, 0], [5, -5, 0], [5, 5, 0], [-5, 5, 0]], "material": "m"},
          {"type": "quad", "vertices": [[-5, -5, 2], [-5, 5, 2], [5, 5, 2], [5, -5, 2]], "material": "m"})",
-      fmt::format(R"(, "max_depth": {}, "whitted": {{"min_weight": {}, "clamp": false}})", max_depth,
-                  min_weight));
+      fmt::format(R"(, "max_depth": {}, "whitted": {{"min_weight": {}, "clamp": false}})",
+                  max_depth, min_weight));
 }
 
 TEST(WhittedClosedForms, DepthLimitTruncatesTheGeometricSeriesBetweenTwoMirrors) {
@@ -179,7 +182,8 @@ TEST(WhittedClosedForms, GlassSlabMultipleReflectionSeries) {
     for (int depth : {3, 4, 5, 8, 9, 20}) {
       const std::string json = ortho_scene(
           materials, shapes,
-          fmt::format(R"(, "max_depth": {}, "whitted": {{"min_weight": 0, "model": "{}"}})", depth, model));
+          fmt::format(R"(, "max_depth": {}, "whitted": {{"min_weight": 0, "model": "{}"}})", depth,
+                      model));
       const Color c = render(json).result.film->pixel(1, 1);
       const int K = (depth - 3) / 2;
       double series = 0.0;
@@ -253,14 +257,15 @@ const char* kLocalScene = R"({
 
 TEST(WhittedAgreement, DepthOneWithoutSpecularEqualsLocalWithShadows) {
   for (const char* model : {"opengl", "brdf"}) {
-    const Rendered w = render(kLocalScene,
-                                  {fmt::format("whitted.model={}", model), "whitted.area_samples=1"});
-    const Rendered l = render(kLocalScene, {fmt::format("local.model={}", model), "local.shadows=true"},
-                                  "local");
+    const Rendered w =
+        render(kLocalScene, {fmt::format("whitted.model={}", model), "whitted.area_samples=1"});
+    const Rendered l =
+        render(kLocalScene, {fmt::format("local.model={}", model), "local.shadows=true"}, "local");
     int lit_differently = 0;
     for (int y = 0; y < 36; ++y)
       for (int x = 0; x < 48; ++x) {
-        ASSERT_EQ(w.result.film->pixel(x, y), l.result.film->pixel(x, y)) << model << " pixel " << x << "," << y;
+        ASSERT_EQ(w.result.film->pixel(x, y), l.result.film->pixel(x, y))
+            << model << " pixel " << x << "," << y;
         if (l.result.film->pixel(x, y) != Color(0.0)) ++lit_differently;
       }
     EXPECT_GT(lit_differently, 800);
@@ -312,8 +317,8 @@ TEST(WhittedRayTree, EveryNodeIsItsLocalTermPlusWeightedChildren) {
   RayTreeNode root;
   uint64_t rays = 0;
   const Ray primary = camera.generate_ray(8.5, 8.5);
-  const Color c = w.trace(primary, primary.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0), 0,
-                          &rays, &root);
+  const Color c =
+      w.trace(primary, primary.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0), 0, &rays, &root);
   int nodes = 0;
   std::function<void(const RayTreeNode&)> check = [&](const RayTreeNode& n) {
     ++nodes;

@@ -384,8 +384,8 @@ TEST_F(FilmFiles, PngOfDisplayColoursSkipsTheSrgbCurve) {
   // Display-referred values (the OpenGL model) are quantised as they are: round(v * 255), as
   // OpenGL writes an 8-bit framebuffer.
   Image image(3, 1);
-  image.set(0, 0, Color(0.5));               // 127.5 -> 128
-  image.set(1, 0, Color(0.2, 1.0, 1.5));     // 51; 255; clamped
+  image.set(0, 0, Color(0.5));                 // 127.5 -> 128
+  image.set(1, 0, Color(0.2, 1.0, 1.5));       // 51; 255; clamped
   image.set(2, 0, Color(0.0031308, 0, kNaN));  // 0.798 -> 1; 0; non-finite -> 0
   write_image(path("d.png"), image, {.exposure = 0.0, .srgb = false});
   EXPECT_EQ(png_codes(path("d.png"), 3, 1),

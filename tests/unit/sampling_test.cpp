@@ -11,7 +11,8 @@ namespace {
 TEST(Pcg32, ReferenceSequence) {
   // pcg32 reference output of pcg32-demo (O'Neill): seed 42, sequence 54.
   Pcg32 rng(54u, 42u);
-  const uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330, 0x83d2f293, 0xbfa4784b, 0xcbed606e};
+  const uint32_t expected[] = {0xa15c02b7, 0x7b47f409, 0xba1d3330,
+                               0x83d2f293, 0xbfa4784b, 0xcbed606e};
   for (uint32_t e : expected) EXPECT_EQ(rng.next_u32(), e);
 }
 

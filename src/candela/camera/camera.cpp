@@ -11,11 +11,10 @@ Camera::Camera(const CameraDesc& desc) : desc_(desc) {
   right_ = glm::normalize(glm::cross(forward_, desc.up));
   up_ = glm::cross(right_, forward_);
   aspect_ = static_cast<double>(desc.width) / desc.height;
-  half_height_ = desc.type == CameraDesc::Type::kPerspective
-                     ? std::tan(radians(desc.fov_deg) * 0.5)
-                     : desc.ortho_height * 0.5;
-  focus_distance_ = desc.focus_distance > 0.0 ? desc.focus_distance
-                                              : glm::length(desc.look_at - desc.position);
+  half_height_ = desc.type == CameraDesc::Type::kPerspective ? std::tan(radians(desc.fov_deg) * 0.5)
+                                                             : desc.ortho_height * 0.5;
+  focus_distance_ =
+      desc.focus_distance > 0.0 ? desc.focus_distance : glm::length(desc.look_at - desc.position);
 }
 
 Ray Camera::generate_ray(double px, double py, const Vec2& lens) const {

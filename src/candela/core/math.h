@@ -22,11 +22,19 @@ inline constexpr double kPi = 3.14159265358979323846;
 inline constexpr double kInvPi = 1.0 / kPi;
 inline constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-inline double radians(double degrees) { return degrees * (kPi / 180.0); }
-inline double degrees(double rad) { return rad * (180.0 / kPi); }
+inline double radians(double degrees) {
+  return degrees * (kPi / 180.0);
+}
+inline double degrees(double rad) {
+  return rad * (180.0 / kPi);
+}
 
-inline double max_component(const Vec3& v) { return std::max(v.x, std::max(v.y, v.z)); }
-inline double min_component(const Vec3& v) { return std::min(v.x, std::min(v.y, v.z)); }
+inline double max_component(const Vec3& v) {
+  return std::max(v.x, std::max(v.y, v.z));
+}
+inline double min_component(const Vec3& v) {
+  return std::min(v.x, std::min(v.y, v.z));
+}
 inline bool is_finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
@@ -42,6 +50,8 @@ inline void orthonormal_basis(const Vec3& n, Vec3& s, Vec3& t) {
 }
 
 // Mirror direction of w about n: w_s = 2 (w.n) n - w (the seed chapter, section 6.3.3).
-inline Vec3 reflect_about(const Vec3& w, const Vec3& n) { return 2.0 * glm::dot(w, n) * n - w; }
+inline Vec3 reflect_about(const Vec3& w, const Vec3& n) {
+  return 2.0 * glm::dot(w, n) * n - w;
+}
 
 }  // namespace candela

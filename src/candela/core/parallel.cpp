@@ -27,6 +27,8 @@ void parallel_for(int n, const std::function<void(int)>& fn) {
       tbb::simple_partitioner());
 }
 
-int hardware_threads() { return tbb::info::default_concurrency(); }
+int hardware_threads() {
+  return tbb::info::default_concurrency();
+}
 
 }  // namespace candela

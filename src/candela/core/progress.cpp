@@ -19,7 +19,9 @@ ProgressReporter::ProgressReporter(const RenderControl& control, std::string lab
   thread_ = std::thread([this] { run(); });
 }
 
-ProgressReporter::~ProgressReporter() { finish(); }
+ProgressReporter::~ProgressReporter() {
+  finish();
+}
 
 std::string ProgressReporter::line(bool final) const {
   const double elapsed = control_.elapsed_s();
@@ -28,10 +30,9 @@ std::string ProgressReporter::line(bool final) const {
   const double frac = total > 0 ? std::min(1.0, done / total) : 0.0;
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : -1.0;
   const double rays = static_cast<double>(control_.rays_traced.load());
-  const std::string rate =
-      elapsed > 0 ? fmt::format("{:.2f} Msamples/s, {:.2f} Mrays/s", done / elapsed * 1e-6,
-                                rays / elapsed * 1e-6)
-                  : "";
+  const std::string rate = elapsed > 0 ? fmt::format("{:.2f} Msamples/s, {:.2f} Mrays/s",
+                                                     done / elapsed * 1e-6, rays / elapsed * 1e-6)
+                                       : "";
   if (!terminal_)
     return fmt::format("{}: {:5.1f}% elapsed {} ETA {} {}", label_, 100.0 * frac,
                        format_duration(elapsed), final ? "00:00" : format_duration(eta), rate);
@@ -72,8 +73,10 @@ void ProgressReporter::finish() {
   finished_ = true;
   stop_ = true;
   if (thread_.joinable()) thread_.join();
-  if (terminal_) std::fprintf(stderr, "\r%s\033[K\n", line(true).c_str());
-  else std::fprintf(stderr, "%s\n", line(true).c_str());
+  if (terminal_)
+    std::fprintf(stderr, "\r%s\033[K\n", line(true).c_str());
+  else
+    std::fprintf(stderr, "%s\n", line(true).c_str());
 }
 
 }  // namespace candela

@@ -17,7 +17,9 @@ inline uint64_t mix_bits(uint64_t v) {
   return v;
 }
 
-inline uint64_t hash_combine(uint64_t a, uint64_t b) { return mix_bits(a ^ (mix_bits(b) + 0x9e3779b97f4a7c15ULL)); }
+inline uint64_t hash_combine(uint64_t a, uint64_t b) {
+  return mix_bits(a ^ (mix_bits(b) + 0x9e3779b97f4a7c15ULL));
+}
 
 class Pcg32 {
  public:

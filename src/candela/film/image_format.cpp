@@ -15,12 +15,13 @@ namespace candela {
 
 ImageFormat image_format_for_writing(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   if (ext == ".exr") return ImageFormat::kExr;
   if (ext == ".pfm") return ImageFormat::kPfm;
   if (ext == ".png") return ImageFormat::kPng;
-  throw InputError(fmt::format("cannot write '{}': unknown image format '{}'; valid: .exr, .pfm, .png",
-                               path, ext));
+  throw InputError(fmt::format(
+      "cannot write '{}': unknown image format '{}'; valid: .exr, .pfm, .png", path, ext));
 }
 
 void check_output_path(const std::string& path) {
@@ -29,8 +30,8 @@ void check_output_path(const std::string& path) {
   const fs::path parent = fs::absolute(fs::path(path)).parent_path();
   std::error_code ec;
   if (!fs::is_directory(parent, ec))
-    throw InputError(fmt::format("cannot write '{}': directory '{}' does not exist", path,
-                                 parent.string()));
+    throw InputError(
+        fmt::format("cannot write '{}': directory '{}' does not exist", path, parent.string()));
   if (::access(parent.c_str(), W_OK) != 0)
     throw InputError(fmt::format("cannot write '{}': {}", path, std::strerror(errno)));
 }

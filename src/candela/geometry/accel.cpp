@@ -18,8 +18,8 @@ namespace {
 constexpr float kFloatInf = std::numeric_limits<float>::infinity();
 
 void embree_error(void*, RTCError code, const char* message) {
-  log_message(LogLevel::kError, fmt::format("Embree error {}: {}", static_cast<int>(code),
-                                            message ? message : ""));
+  log_message(LogLevel::kError,
+              fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : ""));
 }
 
 // The intersect context handed to Embree, extended with the double-precision rays being traced
@@ -51,8 +51,8 @@ double sphere_lane_t(const SphereShape& s, const RTCIntersectContext* context, R
   const double t_near = RTCRayN_tnear(ray, n, i), t_far = RTCRayN_tfar(ray, n, i);
   if (exact->rays) {
     const Ray& src = exact->rays[RTCRayN_id(ray, n, i)];
-    const auto t = intersect_sphere(Ray{src.origin, src.direction, t_near, t_far}, s.center,
-                                    s.radius);
+    const auto t =
+        intersect_sphere(Ray{src.origin, src.direction, t_near, t_far}, s.center, s.radius);
     return t ? *t : -1.0;
   }
   const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
@@ -194,14 +194,14 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
     } else {
       const auto& mesh = std::get<TriangleMeshShape>(shape.geometry);
       geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-          mesh.positions.size()));
+      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                             RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                             mesh.positions.size()));
       for (size_t i = 0; i < mesh.positions.size(); ++i)
         for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
-      auto* ib = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-          geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned),
-          mesh.triangles.size()));
+      auto* ib = static_cast<unsigned*>(
+          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                  3 * sizeof(unsigned), mesh.triangles.size()));
       for (size_t i = 0; i < mesh.triangles.size(); ++i)
         for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
       rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
@@ -224,8 +224,8 @@ Hit Accel::make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t
   hit.shape = static_cast<int>(geom_id);
   hit.primitive = static_cast<int>(prim_id);
   if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
-    const auto t = intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity},
-                                    s->center, s->radius);
+    const auto t = intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity}, s->center,
+                                    s->radius);
     hit.t = t ? *t : t_embree;
     const Vec3 n = glm::normalize(ray.at(hit.t) - s->center);
     hit.p = s->center + s->radius * n;
@@ -269,9 +269,9 @@ Hit Accel::make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t
     } else {
       hit.n_shading = hit.n_geo;
     }
-    hit.uv = mesh.uvs.empty() ? Vec2(b1, b2)
-                              : b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] +
-                                    b2 * mesh.uvs[tri[2]];
+    hit.uv = mesh.uvs.empty()
+                 ? Vec2(b1, b2)
+                 : b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
     hit.material = material_of_triangle(mesh, static_cast<int>(prim_id));
   }
   hit.front_face = glm::dot(hit.n_geo, ray.direction) < 0.0;

@@ -16,13 +16,13 @@ struct Ray {
 
 struct Hit {
   double t = kInfinity;
-  Vec3 p{0.0};          // hit point, recomputed in double precision from the exact primitive
-  Vec3 n_geo{0.0};      // unit geometric normal of the FRONT side (CCW winding / sphere outside)
-  Vec3 n_shading{0.0};  // unit shading normal (interpolated vertex normals), front side
-  Vec2 uv{0.0};         // texture coordinates (docs/SCENE_FORMAT.md, "Texture coordinates")
-  int shape = -1;       // index into Scene::shapes
-  int primitive = -1;   // triangle index within the mesh (0 for spheres)
-  int material = -1;    // index into Scene::materials
+  Vec3 p{0.0};             // hit point, recomputed in double precision from the exact primitive
+  Vec3 n_geo{0.0};         // unit geometric normal of the FRONT side (CCW winding / sphere outside)
+  Vec3 n_shading{0.0};     // unit shading normal (interpolated vertex normals), front side
+  Vec2 uv{0.0};            // texture coordinates (docs/SCENE_FORMAT.md, "Texture coordinates")
+  int shape = -1;          // index into Scene::shapes
+  int primitive = -1;      // triangle index within the mesh (0 for spheres)
+  int material = -1;       // index into Scene::materials
   bool front_face = true;  // the ray arrived on the front side: dot(n_geo, direction) < 0
 };
 

@@ -57,7 +57,8 @@ void LocalIntegrator::render(Film& film, RenderControl& control) {
     uint64_t traced = n;
     int i = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x, ++i) film.add_sample(x, y, shade(rays[i], hits[i], &traced));
+      for (int x = tile.x0; x < tile.x1; ++x, ++i)
+        film.add_sample(x, y, shade(rays[i], hits[i], &traced));
     control.rays_traced += traced;
   });
 }

@@ -10,7 +10,7 @@ namespace candela {
 LocalSettings read_local_settings(const Scene& scene, const std::string& integrator) {
   LocalSettings s;
   s.model = setting_string(scene, integrator, "model") == "brdf" ? LocalSettings::Model::kBrdf
-                                                                  : LocalSettings::Model::kOpenGL;
+                                                                 : LocalSettings::Model::kOpenGL;
   s.local_viewer = setting_bool(scene, integrator, "local_viewer");
   s.two_sided = setting_bool(scene, integrator, "two_sided");
   s.shadows = setting_bool(scene, integrator, "shadows");
@@ -56,8 +56,8 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
     lit = !accel_.occluded(shadow);
     ++*rays_traced;
     if (shadow_log)
-      shadow_log->push_back(ShadowRayRecord{
-          record_id, directional ? hit.p + g.to_light : light.position, !lit});
+      shadow_log->push_back(
+          ShadowRayRecord{record_id, directional ? hit.p + g.to_light : light.position, !lit});
   }
   if (settings_.model == LocalSettings::Model::kOpenGL)
     return opengl_light_term(k, light, g, n, v, lit);
@@ -75,15 +75,16 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
   const Vec3 n = facing_normal(hit);
   const Vec3 n_toward_eye = hit.front_face ? hit.n_geo : -hit.n_geo;
   const Vec3 wo = -ray.direction;
-  const Vec3 v = secondary ? wo
+  const Vec3 v = secondary                        ? wo
                  : brdf || settings_.local_viewer ? glm::normalize(camera_.position() - hit.p)
                                                   : camera_.infinite_viewer_direction();
   const OpenGLCoefficients k = opengl_coefficients(material, scene_, hit.uv, hit.front_face);
   Color c = brdf ? k.emission : opengl_base_term(k, scene_.ambient);
   // A surface with no local response (a mirror or glass: k_a = k_d = k_s = 0, or a delta BRDF)
   // needs no light terms and no shadow rays.
-  const bool responds = brdf ? !is_perfectly_specular(material)
-                             : !(is_black(k.ambient) && is_black(k.diffuse) && is_black(k.specular));
+  const bool responds = brdf
+                            ? !is_perfectly_specular(material)
+                            : !(is_black(k.ambient) && is_black(k.diffuse) && is_black(k.specular));
   if (!responds) return c;
   for (size_t i = 0; i < lights_.size(); ++i) {
     // The point standing for an emissive shape does not light that shape itself (a convex or

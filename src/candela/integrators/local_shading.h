@@ -35,7 +35,7 @@ LocalSettings read_local_settings(const Scene& scene, const std::string& integra
 
 // One shadow ray of a local term, for the ray-tree inspector.
 struct ShadowRayRecord {
-  int light = -1;        // index into LocalShader::lights(), or -1 - emitter index for samples
+  int light = -1;  // index into LocalShader::lights(), or -1 - emitter index for samples
   Vec3 target{0.0};
   bool blocked = false;
 };

@@ -38,8 +38,8 @@ LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
   g.attenuation = 1.0 / (k.x + k.y * g.distance + k.z * g.distance * g.distance);
   if (light.kind == LocalLight::Kind::kSpot) {
     const double cos_axis = glm::dot(-g.to_light, light.direction);  // P_pliV . s_dli
-    g.spot = cos_axis >= light.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), light.exponent)
-                                          : 0.0;
+    g.spot =
+        cos_axis >= light.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), light.exponent) : 0.0;
   }
   return g;
 }

@@ -8,16 +8,21 @@ namespace candela {
 
 const char* ray_kind_name(RayTreeNode::Kind kind) {
   switch (kind) {
-    case RayTreeNode::Kind::kPrimary: return "primary";
-    case RayTreeNode::Kind::kReflected: return "reflected";
-    case RayTreeNode::Kind::kRefracted: return "refracted";
+    case RayTreeNode::Kind::kPrimary:
+      return "primary";
+    case RayTreeNode::Kind::kReflected:
+      return "reflected";
+    case RayTreeNode::Kind::kRefracted:
+      return "refracted";
   }
   return "?";
 }
 
 namespace {
 
-std::string vec(const Vec3& v) { return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z); }
+std::string vec(const Vec3& v) {
+  return fmt::format("({:.6g}, {:.6g}, {:.6g})", v.x, v.y, v.z);
+}
 
 std::string light_name(int id, const LocalShader& shader) {
   if (id >= 0) {
@@ -38,8 +43,8 @@ void text(const RayTreeNode& n, const LocalShader& shader, std::string& out) {
   if (!n.hit) {
     out += fmt::format("{}  miss: background {}\n", pad, vec(n.local));
   } else {
-    out += fmt::format("{}  hit {} material '{}' at {} ({} side)\n", pad, n.shape_label,
-                       n.material, vec(n.point), n.front_face ? "front" : "back");
+    out += fmt::format("{}  hit {} material '{}' at {} ({} side)\n", pad, n.shape_label, n.material,
+                       vec(n.point), n.front_face ? "front" : "back");
     out += fmt::format("{}  local term {}\n", pad, vec(n.local));
     for (const ShadowRayRecord& s : n.shadows)
       out += fmt::format("{}  shadow ray to {} at {}: {}\n", pad, light_name(s.light, shader),
@@ -58,7 +63,9 @@ void text(const RayTreeNode& n, const LocalShader& shader, std::string& out) {
   out += fmt::format("{}  = radiance {}\n", pad, vec(n.radiance));
 }
 
-nlohmann::json js(const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
+nlohmann::json js(const Vec3& v) {
+  return nlohmann::json::array({v.x, v.y, v.z});
+}
 
 nlohmann::json to_json(const RayTreeNode& n, const LocalShader& shader) {
   nlohmann::json j;

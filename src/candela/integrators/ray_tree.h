@@ -19,20 +19,20 @@ struct RayTreeNode {
   bool hit = false;
   Vec3 point{0.0};
   int shape = -1;
-  std::string shape_label;     // e.g. "sphere /shapes/2"
+  std::string shape_label;  // e.g. "sphere /shapes/2"
   std::string material;
   bool front_face = true;
-  Color weight{1.0};           // product of the k_r, k_t factors from the root to this ray
-  Color local{0.0};            // local term at the hit (or the background for a miss)
-  Color transmittance{1.0};    // Beer-Lambert attenuation along this ray (inside a dielectric)
-  double fresnel = -1.0;       // F at a dielectric (-1 if none)
+  Color weight{1.0};         // product of the k_r, k_t factors from the root to this ray
+  Color local{0.0};          // local term at the hit (or the background for a miss)
+  Color transmittance{1.0};  // Beer-Lambert attenuation along this ray (inside a dielectric)
+  double fresnel = -1.0;     // F at a dielectric (-1 if none)
   bool total_internal_reflection = false;
-  Color k_r{0.0}, k_t{0.0};    // weights of the reflected and refracted children
+  Color k_r{0.0}, k_t{0.0};  // weights of the reflected and refracted children
   std::vector<ShadowRayRecord> shadows;
   std::vector<std::unique_ptr<RayTreeNode>> children;
   // transmittance * (local + k_r L_reflected + k_t L_refracted): the radiance this ray carries.
   Color radiance{0.0};
-  std::string pruned;          // why a child was not traced ("max_depth", "min_weight"), if so
+  std::string pruned;  // why a child was not traced ("max_depth", "min_weight"), if so
 };
 
 const char* ray_kind_name(RayTreeNode::Kind kind);

@@ -11,8 +11,7 @@ namespace candela {
 // in integrators/sources.cmake.
 const std::vector<IntegratorInfo>& integrator_registry() {
   static const std::vector<IntegratorInfo> registry = {
-      {"local",
-       "OpenGL 2.1 fixed-function lighting per pixel (seed chapter 6.1, 6.3; spec 2.14.1)",
+      {"local", "OpenGL 2.1 fixed-function lighting per pixel (seed chapter 6.1, 6.3; spec 2.14.1)",
        local_settings_schema(), [] { return std::make_unique<LocalIntegrator>(); }},
       {"whitted",
        "Whitted recursive ray tracing: local term + k_r reflected + k_t refracted, shadow rays "
@@ -31,7 +30,8 @@ std::string known_integrator_names() {
 const IntegratorInfo& find_integrator(const std::string& name) {
   for (const IntegratorInfo& info : integrator_registry())
     if (info.name == name) return info;
-  throw InputError(fmt::format("unknown integrator '{}'; known: {}", name, known_integrator_names()));
+  throw InputError(
+      fmt::format("unknown integrator '{}'; known: {}", name, known_integrator_names()));
 }
 
 }  // namespace candela

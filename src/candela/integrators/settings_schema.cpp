@@ -13,10 +13,14 @@ namespace candela {
 
 const char* setting_type_name(SettingSpec::Type t) {
   switch (t) {
-    case SettingSpec::Type::kBool: return "a boolean";
-    case SettingSpec::Type::kNumber: return "a number";
-    case SettingSpec::Type::kInteger: return "an integer";
-    case SettingSpec::Type::kString: return "a string";
+    case SettingSpec::Type::kBool:
+      return "a boolean";
+    case SettingSpec::Type::kNumber:
+      return "a number";
+    case SettingSpec::Type::kInteger:
+      return "an integer";
+    case SettingSpec::Type::kString:
+      return "a string";
   }
   return "?";
 }
@@ -29,8 +33,8 @@ const std::vector<SettingSpec>* find_settings_schema(const std::string& name) {
 
 bool is_planned_integrator(const std::string& name) {
   // DESIGN.md section 3 and section 1 (integrators/).
-  static const char* const kPlanned[] = {"local",  "whitted", "path", "radiosity", "photon",
-                                         "sppm",   "volpath", "bdpt", "gl"};
+  static const char* const kPlanned[] = {"local", "whitted", "path", "radiosity", "photon",
+                                         "sppm",  "volpath", "bdpt", "gl"};
   return std::any_of(std::begin(kPlanned), std::end(kPlanned),
                      [&](const char* p) { return name == p; });
 }
@@ -61,7 +65,8 @@ std::string check_setting(const SettingSpec& spec, const SettingValue& value) {
     }
     case T::kString: {
       std::string expected = "a string";
-      if (!spec.choices.empty()) expected = fmt::format("one of: {}", fmt::join(spec.choices, ", "));
+      if (!spec.choices.empty())
+        expected = fmt::format("one of: {}", fmt::join(spec.choices, ", "));
       if (!std::holds_alternative<std::string>(value)) return expected;
       const auto& s = std::get<std::string>(value);
       if (!spec.choices.empty() &&
@@ -113,15 +118,15 @@ void apply_setting_override(Scene& scene, const std::string& assignment) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');
   if (eq == std::string::npos || dot == std::string::npos || dot > eq)
-    throw InputError(fmt::format("--set '{}': expected NAME.KEY=VALUE, e.g. local.shadows=true",
-                                 assignment));
+    throw InputError(
+        fmt::format("--set '{}': expected NAME.KEY=VALUE, e.g. local.shadows=true", assignment));
   const std::string name = assignment.substr(0, dot);
   const std::string key = assignment.substr(dot + 1, eq - dot - 1);
   const std::string text = assignment.substr(eq + 1);
   const std::vector<SettingSpec>* schema = find_settings_schema(name);
   if (!schema)
-    throw InputError(fmt::format("--set '{}': unknown integrator '{}'; known: {}", assignment,
-                                 name, known_integrator_names()));
+    throw InputError(fmt::format("--set '{}': unknown integrator '{}'; known: {}", assignment, name,
+                                 known_integrator_names()));
   const SettingSpec* spec = nullptr;
   std::vector<std::string> keys;
   for (const SettingSpec& s : *schema) {
@@ -133,20 +138,26 @@ void apply_setting_override(Scene& scene, const std::string& assignment) {
                                  name, key, fmt::join(keys, ", ")));
   SettingValue value;
   if (spec->type == SettingSpec::Type::kBool) {
-    if (text == "true" || text == "1") value = true;
-    else if (text == "false" || text == "0") value = false;
-    else value = text;  // rejected below with the expected type
+    if (text == "true" || text == "1")
+      value = true;
+    else if (text == "false" || text == "0")
+      value = false;
+    else
+      value = text;  // rejected below with the expected type
   } else if (spec->type == SettingSpec::Type::kString) {
     value = text;
   } else {
     char* end = nullptr;
     const double v = std::strtod(text.c_str(), &end);
-    if (end == text.c_str() || *end != '\0') value = text;
-    else value = v;
+    if (end == text.c_str() || *end != '\0')
+      value = text;
+    else
+      value = v;
   }
   const std::string expected = check_setting(*spec, value);
   if (!expected.empty())
-    throw InputError(fmt::format("--set '{}': expected {}, found '{}'", assignment, expected, text));
+    throw InputError(
+        fmt::format("--set '{}': expected {}, found '{}'", assignment, expected, text));
   IntegratorSettings& settings = scene.render.per_integrator[name];
   settings.values[key] = value;
   settings.pointers[key] = "--set " + assignment;

@@ -27,7 +27,8 @@ std::vector<SettingSpec> whitted_settings_schema() {
   schema.push_back(number_setting(
       "area_samples", 16, 1, 65536,
       "stratified shadow samples per emissive shape per hit (soft shadows); 1 = the point at "
-      "its centroid, exactly as `local`", true));
+      "its centroid, exactly as `local`",
+      true));
   return schema;
 }
 
@@ -88,9 +89,9 @@ void WhittedIntegrator::prepare(const Scene& scene) {
   spp_ = scene.render.spp.value_or(1);
 }
 
-Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind,
-                               int depth, const Color& weight, uint32_t pattern,
-                               uint64_t* rays_traced, RayTreeNode* node) const {
+Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
+                               const Color& weight, uint32_t pattern, uint64_t* rays_traced,
+                               RayTreeNode* node) const {
   ++*rays_traced;
   const std::optional<Hit> hit = accel_->intersect(ray);
   if (node) {
@@ -121,8 +122,8 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->hit = true;
     node->point = hit->p;
     node->shape = hit->shape;
-    node->shape_label = fmt::format("{} {}", scene_->shapes[hit->shape].type,
-                                    scene_->shapes[hit->shape].pointer);
+    node->shape_label =
+        fmt::format("{} {}", scene_->shapes[hit->shape].type, scene_->shapes[hit->shape].pointer);
     node->material = material.name;
     node->front_face = hit->front_face;
     node->local = L;
@@ -190,11 +191,11 @@ std::optional<Integrator::PixelExplanation> WhittedIntegrator::explain_pixel(int
   RayTreeNode root;
   uint64_t rays = 0;
   const Color c = pixel_value(x, y, 0, spp_, &rays, &root);
-  return PixelExplanation{ray_tree_text(root, *shader_) +
-                              fmt::format("pixel ({}, {}) sample 0 = {:.6g} {:.6g} {:.6g}{}\n", x,
-                                          y, c.r, c.g, c.b,
-                                          shader_->settings().clamp ? " (clamped)" : ""),
-                          ray_tree_json(root, *shader_), c};
+  return PixelExplanation{
+      ray_tree_text(root, *shader_) +
+          fmt::format("pixel ({}, {}) sample 0 = {:.6g} {:.6g} {:.6g}{}\n", x, y, c.r, c.g, c.b,
+                      shader_->settings().clamp ? " (clamped)" : ""),
+      ray_tree_json(root, *shader_), c};
 }
 
 }  // namespace candela

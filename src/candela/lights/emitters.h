@@ -13,7 +13,7 @@ namespace candela {
 
 struct Emitter {
   int shape = -1;
-  Color radiance{0.0};     // L_e, leaving the front side (both sides if two_sided)
+  Color radiance{0.0};  // L_e, leaving the front side (both sides if two_sided)
   bool two_sided = false;
   double area = 0.0;
   bool is_sphere = false;

@@ -10,8 +10,10 @@ Environment::Environment(const Scene& scene) {
   for (const Light& light : scene.lights) {
     const auto* env = std::get_if<EnvironmentLight>(&light);
     if (!env) continue;
-    if (env->file.empty()) constant_ += env->radiance;
-    else maps_.push_back(Map{read_image(env->file), env->radiance});
+    if (env->file.empty())
+      constant_ += env->radiance;
+    else
+      maps_.push_back(Map{read_image(env->file), env->radiance});
   }
 }
 

@@ -11,8 +11,7 @@ namespace candela {
 
 namespace {
 
-LocalLight spot_emitter(const Vec3& centroid, const Vec3& axis, const Color& intensity,
-                        int shape) {
+LocalLight spot_emitter(const Vec3& centroid, const Vec3& axis, const Color& intensity, int shape) {
   LocalLight l;
   l.kind = LocalLight::Kind::kSpot;
   l.position = centroid;
@@ -68,8 +67,10 @@ void add_mesh_emitters(const Scene& scene, const TriangleMeshShape& mesh, int sh
     tot.area += area;
   }
   if (groups.size() > kMaxPlanes) {
-    log_warning("{}: emissive mesh with {} planes: local illumination uses one isotropic point "
-                "light per material at its centroid", scene.shapes[shape].pointer, groups.size());
+    log_warning(
+        "{}: emissive mesh with {} planes: local illumination uses one isotropic point "
+        "light per material at its centroid",
+        scene.shapes[shape].pointer, groups.size());
     for (const auto& [mat, g] : totals)
       out.push_back(point_emitter(g.weighted_centroid / g.area,
                                   scene.materials[mat].emission * (g.area / 4.0), shape));

@@ -7,11 +7,11 @@
 namespace candela {
 
 struct OpenGLCoefficients {
-  Color ambient{0.0};   // k_a (a_cm)
-  Color diffuse{0.0};   // k_d (d_cm)
-  Color specular{0.0};  // k_s (s_cm)
+  Color ambient{0.0};      // k_a (a_cm)
+  Color diffuse{0.0};      // k_d (d_cm)
+  Color specular{0.0};     // k_s (s_cm)
   double shininess = 0.0;  // n_s (s_rm)
-  Color emission{0.0};  // e_cm
+  Color emission{0.0};     // e_cm
 };
 
 // The coefficients at surface point `uv` (textured colours are evaluated there against the

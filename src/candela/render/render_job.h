@@ -18,8 +18,8 @@ struct RenderResult {
   // The prepared integrator, for explain_pixel(); it refers to the Scene, which must outlive it.
   std::unique_ptr<Integrator> prepared;
   std::string integrator;
-  int spp = 0;               // the budget asked for
-  bool interrupted = false;  // cancelled before the budget was met
+  int spp = 0;                    // the budget asked for
+  bool interrupted = false;       // cancelled before the budget was met
   bool display_referred = false;  // see Integrator::display_referred
   double prepare_s = 0.0;
   double render_s = 0.0;

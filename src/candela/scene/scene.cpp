@@ -4,7 +4,6 @@
 
 namespace candela {
 
-
 const char* material_type_name(const MaterialModel& m) {
   return std::visit(Overloaded{[](const DiffuseMaterial&) { return "diffuse"; },
                                [](const PhongMaterial&) { return "phong"; },
@@ -16,11 +15,11 @@ const char* material_type_name(const MaterialModel& m) {
 }
 
 const char* light_type_name(const Light& l) {
-  return std::visit(Overloaded{[](const PointLight&) { return "point"; },
-                               [](const SpotLight&) { return "spot"; },
-                               [](const DirectionalLight&) { return "directional"; },
-                               [](const EnvironmentLight&) { return "environment"; }},
-                    l);
+  return std::visit(
+      Overloaded{[](const PointLight&) { return "point"; }, [](const SpotLight&) { return "spot"; },
+                 [](const DirectionalLight&) { return "directional"; },
+                 [](const EnvironmentLight&) { return "environment"; }},
+      l);
 }
 
 int material_of_triangle(const TriangleMeshShape& mesh, int triangle) {

@@ -183,8 +183,8 @@ struct SphereShape {
 struct TriangleMeshShape {
   std::vector<Vec3> positions;
   std::vector<glm::ivec3> triangles;
-  std::vector<Vec3> normals;  // per vertex, or empty (flat shading)
-  std::vector<Vec2> uvs;      // per vertex, or empty
+  std::vector<Vec3> normals;        // per vertex, or empty (flat shading)
+  std::vector<Vec2> uvs;            // per vertex, or empty
   std::vector<int> face_materials;  // per triangle (OBJ MTL), or empty: all use `material`
   int material = 0;
 };

@@ -90,10 +90,14 @@ const std::vector<std::string> kCommonRenderKeys = {"integrator", "spp", "time",
 // Converts a scalar JSON value; false for arrays, objects and null. (An out parameter rather
 // than std::optional<SettingValue>, on which GCC 12 with -fsanitize warns maybe-uninitialized.)
 bool to_setting(const Json& v, SettingValue* out) {
-  if (v.is_boolean()) *out = v.get<bool>();
-  else if (v.is_number()) *out = v.get<double>();
-  else if (v.is_string()) *out = v.get<std::string>();
-  else return false;
+  if (v.is_boolean())
+    *out = v.get<bool>();
+  else if (v.is_number())
+    *out = v.get<double>();
+  else if (v.is_string())
+    *out = v.get<std::string>();
+  else
+    return false;
   return true;
 }
 

@@ -89,7 +89,7 @@ TEST(SpecularSplit, DielectricReflectedPlusTransmittedIsOne) {
     hit.front_face = rng.next_double() < 0.5;
     const double cos_o = rng.next_double(), sin_o = std::sqrt(1 - cos_o * cos_o);
     const Vec3 wo(sin_o, 0, hit.front_face ? cos_o : -cos_o);
-    const SpecularSplit s = specular_split(glass, wo, hit, false);
+    const SpecularSplit s = specular_split(glass, Scene{}, wo, hit, false);
     ASSERT_NEAR(s.k_r.r + s.k_t.r, 1.0, 1e-12);
     // From inside beyond the critical angle asin(1/1.5): total internal reflection.
     const bool tir = !hit.front_face && sin_o > 1.0 / 1.5;

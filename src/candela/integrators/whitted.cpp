@@ -32,11 +32,6 @@ std::vector<SettingSpec> whitted_settings_schema() {
   return schema;
 }
 
-SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit& hit,
-                             bool radiance_scaling) {
-  static const Scene untextured;
-  return specular_split(material, untextured, wo, hit, radiance_scaling);
-}
 
 SpecularSplit specular_split(const Material& material, const Scene& scene, const Vec3& wo,
                              const Hit& hit, bool radiance_scaling) {

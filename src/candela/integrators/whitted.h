@@ -29,9 +29,6 @@ struct SpecularSplit {
 // Textured colours (reflect, reflectance, tint) are evaluated at hit.uv against the scene.
 SpecularSplit specular_split(const Material& material, const Scene& scene, const Vec3& wo,
                              const Hit& hit, bool radiance_scaling);
-// For a material with plain colours only: a textured one fails a CANDELA_CHECK in eval_color.
-SpecularSplit specular_split(const Material& material, const Vec3& wo, const Hit& hit,
-                             bool radiance_scaling);
 
 class WhittedIntegrator : public Integrator {
  public:

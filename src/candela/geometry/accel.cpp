@@ -245,15 +245,11 @@ Hit Accel::make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t
     // Moller-Trumbore in double on the primitive Embree found, without the edge rejections, so
     // a hit Embree reports on an edge keeps its (clamped) barycentrics.
     const Vec3 e1 = v1 - v0, e2 = v2 - v0;
-    const Vec3 pvec = glm::cross(ray.direction, e2);
-    const double det = glm::dot(e1, pvec);
     double b1 = u, b2 = v, t = t_embree;
-    if (det != 0.0) {
-      const Vec3 tvec = ray.origin - v0;
-      const Vec3 qvec = glm::cross(tvec, e1);
-      b1 = glm::dot(tvec, pvec) / det;
-      b2 = glm::dot(ray.direction, qvec) / det;
-      t = glm::dot(e2, qvec) / det;
+    if (const auto exact = solve_triangle(ray, v0, v1, v2)) {
+      t = exact->t;
+      b1 = exact->b1;
+      b2 = exact->b2;
     }
     b1 = std::clamp(b1, 0.0, 1.0);
     b2 = std::clamp(b2, 0.0, 1.0 - b1);

@@ -23,8 +23,8 @@ std::optional<double> intersect_sphere(const Ray& ray, const Vec3& center, doubl
   return std::nullopt;
 }
 
-std::optional<TriangleHit> intersect_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
-                                              const Vec3& v2) {
+std::optional<TriangleHit> solve_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
+                                          const Vec3& v2) {
   const Vec3 e1 = v1 - v0;
   const Vec3 e2 = v2 - v0;
   const Vec3 pvec = glm::cross(ray.direction, e2);
@@ -32,14 +32,17 @@ std::optional<TriangleHit> intersect_triangle(const Ray& ray, const Vec3& v0, co
   if (det == 0.0) return std::nullopt;
   const double inv_det = 1.0 / det;
   const Vec3 tvec = ray.origin - v0;
-  const double b1 = glm::dot(tvec, pvec) * inv_det;
-  if (b1 < 0.0 || b1 > 1.0) return std::nullopt;
   const Vec3 qvec = glm::cross(tvec, e1);
-  const double b2 = glm::dot(ray.direction, qvec) * inv_det;
-  if (b2 < 0.0 || b1 + b2 > 1.0) return std::nullopt;
-  const double t = glm::dot(e2, qvec) * inv_det;
-  if (!(t > ray.t_min && t < ray.t_max)) return std::nullopt;
-  return TriangleHit{t, b1, b2};
+  return TriangleHit{glm::dot(e2, qvec) * inv_det, glm::dot(tvec, pvec) * inv_det,
+                     glm::dot(ray.direction, qvec) * inv_det};
+}
+
+std::optional<TriangleHit> intersect_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
+                                              const Vec3& v2) {
+  const auto h = solve_triangle(ray, v0, v1, v2);
+  if (!h || h->b1 < 0.0 || h->b1 > 1.0 || h->b2 < 0.0 || h->b1 + h->b2 > 1.0) return std::nullopt;
+  if (!(h->t > ray.t_min && h->t < ray.t_max)) return std::nullopt;
+  return h;
 }
 
 std::optional<double> intersect_polygon(const Ray& ray, std::span<const Vec3> vertices) {

@@ -20,6 +20,10 @@ struct TriangleHit {
   double b1;
   double b2;
 };
+// The same solve without any range test: where the ray meets the triangle's plane, in t and
+// barycentrics (which may lie outside [0, 1]); nullopt only if the ray is parallel to it.
+std::optional<TriangleHit> solve_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
+                                          const Vec3& v2);
 std::optional<TriangleHit> intersect_triangle(const Ray& ray, const Vec3& v0, const Vec3& v1,
                                               const Vec3& v2);
 

@@ -102,16 +102,10 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
       const EmitterSample y = sample_emitter(emitter, cmj_sample(s, n_samples, emitter_pattern));
       // A point light at y of intensity L_e (A/N) cos(theta_y): a spot with cutoff 90 and
       // exponent 1 along the emitter's normal on the side facing the shading point.
-      LocalLight l;
-      l.kind = LocalLight::Kind::kSpot;
-      l.position = y.p;
       const bool facing = glm::dot(hit.p - y.p, y.n) > 0.0;
       if (!facing && !emitter.two_sided) continue;
-      l.direction = facing ? y.n : -y.n;
-      l.diffuse = l.specular = emitter.radiance * (emitter.area / n_samples);
-      l.cutoff_deg = 90.0;
-      l.cos_cutoff = 0.0;
-      l.exponent = 1.0;
+      const LocalLight l = spot_emitter(
+          y.p, facing ? y.n : -y.n, emitter.radiance * (emitter.area / n_samples), emitter.shape);
       c += light_term(material, k, l, hit, n, n_toward_eye, wo, v, -1 - static_cast<int>(e),
                       rays_traced, shadow_log);
     }

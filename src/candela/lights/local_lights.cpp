@@ -9,8 +9,6 @@
 
 namespace candela {
 
-namespace {
-
 LocalLight spot_emitter(const Vec3& centroid, const Vec3& axis, const Color& intensity, int shape) {
   LocalLight l;
   l.kind = LocalLight::Kind::kSpot;
@@ -23,6 +21,8 @@ LocalLight spot_emitter(const Vec3& centroid, const Vec3& axis, const Color& int
   l.emitter_shape = shape;
   return l;
 }
+
+namespace {
 
 LocalLight point_emitter(const Vec3& centre, const Color& intensity, int shape) {
   LocalLight l;

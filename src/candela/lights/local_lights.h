@@ -28,4 +28,8 @@ struct LocalLight {
 
 std::vector<LocalLight> make_local_lights(const Scene& scene);
 
+// A flat Lambertian emitter of intensity I_0 = L_e A along `axis` seen as a point:
+// I(theta) = I_0 cos(theta), i.e. a spot light with cutoff 90 and exponent 1.
+LocalLight spot_emitter(const Vec3& position, const Vec3& axis, const Color& intensity, int shape);
+
 }  // namespace candela

@@ -20,22 +20,29 @@ std::unique_ptr<Film> render(const std::string& json, const std::vector<std::str
   return std::move(r.film);
 }
 
-// Compares every covered pixel; returns how many were compared.
-int compare(const ref::Scene& s, const Film& film) {
-  int compared = 0;
+// Calls fn(x, y, ray direction, hit) for every pixel whose centre ray hits a surface.
+template <typename Fn>
+void for_each_hit(const ref::Scene& s, Fn fn) {
   for (int y = 0; y < s.h; ++y)
     for (int x = 0; x < s.w; ++x) {
       V o, d;
       ref::camera_ray(s, x, y, o, d);
-      const auto hit = ref::trace(s, o, d);
-      if (!hit || hit->edge_distance < 1e-6) continue;
-      const V expected = ref::opengl(s, *hit, d);
-      const Color got = film.pixel(x, y);
-      for (int c = 0; c < 3; ++c)
-        EXPECT_NEAR(got[c], expected[c], 1e-5 * std::abs(expected[c]) + 1e-9)
-            << "pixel (" << x << ", " << y << ") channel " << c;
-      ++compared;
+      if (const auto hit = ref::trace(s, o, d)) fn(x, y, d, *hit);
     }
+}
+
+// Compares every covered pixel; returns how many were compared.
+int compare(const ref::Scene& s, const Film& film) {
+  int compared = 0;
+  for_each_hit(s, [&](int x, int y, const V& d, const ref::RefHit& hit) {
+    if (hit.edge_distance < 1e-6) return;
+    const V expected = ref::opengl(s, hit, d);
+    const Color got = film.pixel(x, y);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(got[c], expected[c], 1e-5 * std::abs(expected[c]) + 1e-9)
+          << "pixel (" << x << ", " << y << ") channel " << c;
+    ++compared;
+  });
   return compared;
 }
 
@@ -77,16 +84,12 @@ TEST(LocalRender, SpotLightInsideAndOutsideTheCone) {
   EXPECT_GT(compare(s, *film), 1500);
   // Both sides of the cone's edge are in the image: some floor pixels are lit, some are not.
   int inside = 0, outside = 0;
-  for (int y = 0; y < s.h; ++y)
-    for (int x = 0; x < s.w; ++x) {
-      V o, d;
-      ref::camera_ray(s, x, y, o, d);
-      const auto hit = ref::trace(s, o, d);
-      if (!hit || hit->mat != 0) continue;
-      const double cs =
-          glm::dot(glm::normalize(hit->p - spot.position), glm::normalize(spot.direction));
-      (cs >= std::cos(radians(25.0)) ? inside : outside)++;
-    }
+  for_each_hit(s, [&](int, int, const V&, const ref::RefHit& hit) {
+    if (hit.mat != 0) return;
+    const double cs =
+        glm::dot(glm::normalize(hit.p - spot.position), glm::normalize(spot.direction));
+    (cs >= std::cos(radians(25.0)) ? inside : outside)++;
+  });
   EXPECT_GT(inside, 50);
   EXPECT_GT(outside, 50);
 }
@@ -182,28 +185,23 @@ TEST(LocalRender, ShadowsLeaveOnlyAmbient) {
   const auto lit = render(json);
   const auto shadowed = render(json, {"local.shadows=true"});
   int in_shadow = 0;
-  for (int y = 0; y < s.h; ++y)
-    for (int x = 0; x < s.w; ++x) {
-      V o, d;
-      ref::camera_ray(s, x, y, o, d);
-      const auto hit = ref::trace(s, o, d);
-      if (!hit || hit->mat != 0) continue;
-      V so = hit->p, sd = glm::normalize(l.position - hit->p);
-      const auto blocker = ref::trace(s, so + 1e-6 * sd, sd);
-      const bool blocked =
-          blocker && blocker->t < glm::length(l.position - hit->p) && blocker->edge_distance > 1e-6;
-      if (!blocked) {
-        for (int c = 0; c < 3; ++c)
-          EXPECT_NEAR(shadowed->pixel(x, y)[c], lit->pixel(x, y)[c], 1e-12);
-        continue;
-      }
-      ++in_shadow;
-      // e + a_cm a_cs + att a_cm a_cl (spot 1)
-      const double att = 1.0;
-      const V expected = s.mats[0].ka * s.global_ambient + att * s.mats[0].ka * l.ambient;
-      for (int c = 0; c < 3; ++c) EXPECT_NEAR(shadowed->pixel(x, y)[c], expected[c], 1e-9);
-      EXPECT_GT(lit->pixel(x, y).g, expected.g + 0.1);
+  for_each_hit(s, [&](int x, int y, const V&, const ref::RefHit& hit) {
+    if (hit.mat != 0) return;
+    V so = hit.p, sd = glm::normalize(l.position - hit.p);
+    const auto blocker = ref::trace(s, so + 1e-6 * sd, sd);
+    const bool blocked =
+        blocker && blocker->t < glm::length(l.position - hit.p) && blocker->edge_distance > 1e-6;
+    if (!blocked) {
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(shadowed->pixel(x, y)[c], lit->pixel(x, y)[c], 1e-12);
+      return;
     }
+    ++in_shadow;
+    // e + a_cm a_cs + att a_cm a_cl (spot 1)
+    const double att = 1.0;
+    const V expected = s.mats[0].ka * s.global_ambient + att * s.mats[0].ka * l.ambient;
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(shadowed->pixel(x, y)[c], expected[c], 1e-9);
+    EXPECT_GT(lit->pixel(x, y).g, expected.g + 0.1);
+  });
   EXPECT_GT(in_shadow, 30);
 }
 

@@ -15,6 +15,7 @@ struct RenderOptions {
   std::optional<std::string> integrator;
   std::optional<int> spp;
   std::optional<double> time_s;
+  std::string resume;
   std::optional<int> max_depth;
   std::optional<unsigned long long> seed;
   std::vector<std::string> set;

@@ -12,6 +12,7 @@
 #include "candela/core/progress.h"
 #include "candela/film/image_format.h"
 #include "candela/film/image_io.h"
+#include "candela/render/checkpoint.h"
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
 #include "commands.h"
@@ -50,6 +51,9 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
       ->expected(2);
   cmd->add_option("--ray-tree-json", o.ray_tree_json,
                   "also write the ray tree of --ray-tree as JSON to this file");
+  cmd->add_option("--resume", o.resume,
+                  "continue the render saved in this checkpoint (written as OUTPUT.ckpt when a "
+                  "render is interrupted or runs out of time)");
 }
 
 int run_render(const RenderOptions& o) {
@@ -60,7 +64,10 @@ int run_render(const RenderOptions& o) {
     scene.render.integrator_pointer.clear();
   }
   if (o.spp) scene.render.spp = *o.spp;
-  if (o.time_s) scene.render.time_budget_s = *o.time_s;
+  if (o.time_s) {
+    scene.render.time_budget_s = *o.time_s;
+    if (!o.spp) scene.render.spp.reset();  // --time alone: as many passes as the time allows
+  }
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
@@ -83,6 +90,8 @@ int run_render(const RenderOptions& o) {
 
   ThreadLimit thread_limit(o.threads);
   RenderControl control;
+  if (!o.resume.empty() && o.spp) control.spp = *o.spp;
+  control.time_budget_s = scene.render.time_budget_s;  // before the progress thread reads it
   g_active_control = &control;
   std::signal(SIGINT, on_sigint);
 
@@ -95,7 +104,7 @@ int run_render(const RenderOptions& o) {
           control,
           fmt::format("{} {}x{}", scene.render.integrator, scene.camera.width, scene.camera.height),
           terminal);
-    result = render_scene(scene, control);
+    result = render_scene(scene, control, o.resume);
     if (progress) progress->finish();
   }
   g_active_control = nullptr;
@@ -104,7 +113,15 @@ int run_render(const RenderOptions& o) {
   WriteOptions wo;
   wo.exposure = o.exposure;
   wo.srgb = !result.display_referred;
-  write_image(output, result.film->resolve(), wo);
+  write_image(output, result.film->resolve(), wo,
+              image_format_for_writing(output) == ImageFormat::kExr ? result.film->aov_layers()
+                                                                    : std::vector<ImageLayer>{});
+  const std::string checkpoint = output + ".ckpt";
+  if (!result.complete) {
+    write_checkpoint(checkpoint, scene, result.spp, *result.film);
+    log_info("wrote checkpoint '{}'; continue with: candela render {} -o {} --resume {}",
+             checkpoint, o.scene, output, checkpoint);
+  }
   if (!o.ray_tree.empty()) {
     const auto tree = result.prepared->explain_pixel(o.ray_tree[0], o.ray_tree[1]);
     const Color film_value = result.film->pixel(o.ray_tree[0], o.ray_tree[1]);
@@ -126,6 +143,13 @@ int run_render(const RenderOptions& o) {
   const uint64_t done = result.film->total_samples();
   const uint64_t total =
       static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
+  if (result.spp == kUnlimitedSpp && !result.interrupted) {
+    if (!o.quiet)
+      log_info("wrote '{}' ({}, {:.1f} spp in the time budget, render {:.3f} s)", output,
+               result.integrator, static_cast<double>(done) / (total / result.spp),
+               result.render_s);
+    return 0;
+  }
   if (result.interrupted) {
     log_warning("interrupted: wrote '{}' with {} of {} samples ({:.1f}%)", output, done, total,
                 100.0 * done / std::max<uint64_t>(total, 1));

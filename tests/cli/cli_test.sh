@@ -120,6 +120,36 @@ case $name in
     [ -s "$dir/partial.pfm" ] || fail "no partial image written"
     head -c 20 "$dir/partial.pfm" | head -2 | tail -1 | grep -q "1024 1024" || fail "bad PFM header"
     grep -q "interrupted" "$dir/log.txt" || fail "no interruption message: $(cat "$dir/log.txt")" ;;
+  path_interrupt_resume_identical)
+    # Ctrl-C writes the image and a checkpoint; --resume continues to the same image, byte for
+    # byte (EXR with its AOV layers), as a render that was never interrupted.
+    INTEGRATOR=path W=256 H=192 SPP=256 MATERIAL=grey scene
+    "$bin" render "$dir/s.json" --threads 2 -o "$dir/a.exr" > "$dir/log.txt" 2>&1 &
+    pid=$!
+    sleep 0.5
+    kill -INT $pid
+    wait $pid
+    status=$?
+    [ "$status" = 130 ] || fail "exit status $status, expected 130 (interrupted): $(cat "$dir/log.txt")"
+    [ -s "$dir/a.exr.ckpt" ] || fail "no checkpoint written: $(cat "$dir/log.txt")"
+    grep -qF -- "--resume $dir/a.exr.ckpt" "$dir/log.txt" || fail "no resume hint: $(cat "$dir/log.txt")"
+    "$bin" render "$dir/s.json" --threads 2 -q -o "$dir/a.exr" --resume "$dir/a.exr.ckpt" || fail "resume failed"
+    "$bin" render "$dir/s.json" --threads 1 -q -o "$dir/b.exr" || fail "full render failed"
+    cmp -s "$dir/a.exr" "$dir/b.exr" || fail "resumed image differs from the uninterrupted one" ;;
+  path_time_budget)
+    # --time alone renders passes until the time is up (a whole number of passes) and leaves a
+    # checkpoint to continue from.
+    INTEGRATOR=path MATERIAL=grey scene
+    "$bin" render "$dir/s.json" --time 0.5 -o "$dir/t.exr" > "$dir/log.txt" 2>&1 || fail "status $?: $(cat "$dir/log.txt")"
+    grep -q "spp in the time budget" "$dir/log.txt" || fail "no time-budget summary: $(cat "$dir/log.txt")"
+    [ -s "$dir/t.exr.ckpt" ] || fail "no checkpoint after the time budget" ;;
+  resume_bad_checkpoint)
+    INTEGRATOR=path MATERIAL=grey SPP=2 scene
+    expect_error 1 "cannot read checkpoint '$dir/none.ckpt'" -- render "$dir/s.json" -o "$dir/o.exr" --resume "$dir/none.ckpt"
+    printf 'not a checkpoint' > "$dir/junk.ckpt"
+    expect_error 1 "is not a candela checkpoint" -- render "$dir/s.json" -o "$dir/o.exr" --resume "$dir/junk.ckpt"
+    "$bin" render "$dir/s.json" -q --time 0.2 -o "$dir/o.exr" || fail "render failed"
+    expect_error 1 "different render" "seed=5" -- render "$dir/s.json" -o "$dir/o.exr" --seed 5 --resume "$dir/o.exr.ckpt" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

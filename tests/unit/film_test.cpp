@@ -6,8 +6,10 @@
 #include <ImfInputFile.h>
 #include <ImfOutputFile.h>
 #include <gtest/gtest.h>
+
 #include <half.h>
 #include <unistd.h>
+#include <sstream>
 
 #include <bit>
 #include <cmath>
@@ -179,7 +181,86 @@ TEST(Film, ResolveGivesThePixelMeansRowMajorFromTheTop) {
   EXPECT_EQ(image.at(1, 0), Color(2, 3, 4));
 }
 
+TEST(Film, VarianceOfThePixelMean) {
+  // Samples 1, 3, 2 (red): mean 2, unbiased sample variance 1, variance of the mean 1/3.
+  Film film(2, 1);
+  for (double v : {1.0, 3.0, 2.0}) film.add_sample(0, 0, Color(v, 2.0 * v, 5.0));
+  film.add_sample(1, 0, Color(4.0));
+  EXPECT_NEAR(film.pixel_variance(0, 0).r, 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(film.pixel_variance(0, 0).g, 4.0 / 3.0, 1e-15);
+  EXPECT_EQ(film.pixel_variance(0, 0).b, 0.0);
+  EXPECT_EQ(film.pixel_variance(1, 0), Color(0.0));  // one sample: no estimate
+}
+
+TEST(Film, AovLayersAverageTheFirstHits) {
+  Film film(2, 1);
+  film.enable_aovs();
+  film.add_sample(0, 0, Color(1.0));
+  film.add_aov(0, 0, AovSample{Color(0.2, 0.4, 0.6), Vec3(0, 2, 0), 3.0, true});
+  film.add_sample(0, 0, Color(1.0));
+  film.add_aov(0, 0, AovSample{Color(0.4, 0.4, 0.4), Vec3(0, 1, 0), 5.0, true});
+  film.add_sample(1, 0, Color(1.0));
+  film.add_aov(1, 0, AovSample{});  // a miss
+  const std::vector<ImageLayer> layers = film.aov_layers();
+  ASSERT_EQ(layers.size(), 5u);
+  EXPECT_EQ(layers[0].name, "albedo");
+  EXPECT_FLOAT_EQ(layers[0].data[0], 0.3f);
+  EXPECT_FLOAT_EQ(layers[0].data[2], 0.5f);
+  EXPECT_EQ(layers[1].name, "normal");
+  EXPECT_FLOAT_EQ(layers[1].data[1], 1.0f);  // renormalised
+  EXPECT_EQ(layers[2].name, "depth");
+  EXPECT_FLOAT_EQ(layers[2].data[0], 4.0f);
+  EXPECT_TRUE(std::isinf(layers[2].data[1]));  // no hit: infinitely far
+  EXPECT_EQ(layers[3].name, "samples");
+  EXPECT_EQ(layers[3].data, (std::vector<float>{2.0f, 1.0f}));
+  EXPECT_EQ(layers[4].name, "variance");
+}
+
+TEST(Film, SaveAndLoadAreExact) {
+  Film a(3, 2);
+  a.enable_aovs();
+  a.add_sample(2, 1, Color(0.1, 1e-300, 7.0 / 3.0));
+  a.add_aov(2, 1, AovSample{Color(0.5), Vec3(0, 0, 1), 2.5, true});
+  std::stringstream buffer;
+  a.save(buffer);
+  Film b(3, 2);
+  b.load(buffer);
+  EXPECT_EQ(b.pixel(2, 1), a.pixel(2, 1));
+  EXPECT_EQ(b.sample_count(2, 1), 1u);
+  EXPECT_EQ(b.aov_layers()[2].data, a.aov_layers()[2].data);
+  Film wrong(2, 2);
+  std::stringstream again;
+  a.save(again);
+  EXPECT_THROW(wrong.load(again), std::runtime_error);
+}
+
 // ---- OpenEXR ----
+
+TEST_F(FilmFiles, ExrCarriesAovLayersBesideRgb) {
+  const Image image = pattern(4, 2);
+  std::vector<ImageLayer> layers;
+  layers.push_back(ImageLayer{"depth", {"Z"}, std::vector<float>(8, 2.5f)});
+  layers.push_back(ImageLayer{"normal", {"X", "Y", "Z"}, std::vector<float>(24, 0.0f)});
+  for (int i = 0; i < 8; ++i) layers[1].data[3 * i + 1] = static_cast<float>(i);
+  write_image(path("l.exr"), image, {}, layers);
+  expect_bit_exact(image, read_image(path("l.exr")));  // the beauty image is unchanged
+  Imf::InputFile file(path("l.exr").c_str());
+  std::vector<std::string> names;
+  for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it)
+    names.push_back(it.name());
+  EXPECT_EQ(names, (std::vector<std::string>{"B", "G", "R", "depth.Z", "normal.X", "normal.Y",
+                                             "normal.Z"}));
+  std::vector<float> ny(8);
+  Imf::FrameBuffer frame_buffer;
+  frame_buffer.insert("normal.Y", Imf::Slice(Imf::FLOAT, reinterpret_cast<char*>(ny.data()),
+                                             sizeof(float), 4 * sizeof(float)));
+  file.setFrameBuffer(frame_buffer);
+  file.readPixels(0, 1);
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(ny[i], static_cast<float>(i));
+  // A layer of the wrong size is an error, not a crash.
+  layers[0].data.resize(3);
+  EXPECT_THROW(write_image(path("bad.exr"), image, {}, layers), InputError);
+}
 
 TEST_F(FilmFiles, ExrRoundTripIsBitExact) {
   const Image image = pattern(7, 3);

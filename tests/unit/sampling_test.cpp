@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <vector>
 
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
@@ -73,6 +74,50 @@ TEST(Warps, CosineHemisphereIsOnUnitHemisphere) {
   }
   // E[cos] under pdf cos/pi is 2/3; Var = 1/2 - 4/9 = 1/18; 5 standard errors.
   EXPECT_NEAR(mean_z / n, 2.0 / 3.0, 5.0 * std::sqrt(1.0 / 18.0 / n));
+}
+
+}  // namespace
+}  // namespace candela
+
+namespace candela {
+namespace {
+
+// Every prefix of 2^k points of an Owen-scrambled (0,2)-sequence puts exactly one point in
+// each elementary interval [i/2^a, (i+1)/2^a) x [j/2^b, (j+1)/2^b) with a + b = k (the (0,m,2)-net
+// property, Niederreiter 1992), and scrambling keeps it (Owen 1995).
+TEST(SobolOwen, EveryPowerOfTwoPrefixIsA02Net) {
+  for (uint32_t seed : {0u, 1u, 0xdeadbeefu}) {
+    for (int k = 0; k <= 8; ++k) {
+      const uint32_t n = 1u << k;
+      for (int a = 0; a <= k; ++a) {
+        const int b = k - a;
+        std::vector<int> count(n, 0);
+        for (uint32_t i = 0; i < n; ++i) {
+          const Vec2 p = sobol_owen_2d(i, seed);
+          ASSERT_GE(p.x, 0.0);
+          ASSERT_LT(p.x, 1.0);
+          ASSERT_GE(p.y, 0.0);
+          ASSERT_LT(p.y, 1.0);
+          const auto cx = static_cast<uint32_t>(p.x * (1u << a));
+          const auto cy = static_cast<uint32_t>(p.y * (1u << b));
+          ++count[(cy << a) | cx];
+        }
+        for (uint32_t c = 0; c < n; ++c)
+          ASSERT_EQ(count[c], 1) << "seed " << seed << " k " << k << " a " << a << " cell " << c;
+      }
+    }
+  }
+}
+
+TEST(SobolOwen, DifferentSeedsGiveDifferentPoints) {
+  int same = 0;
+  for (uint32_t i = 0; i < 256; ++i) same += sobol_owen_2d(i, 1) == sobol_owen_2d(i, 2) ? 1 : 0;
+  EXPECT_EQ(same, 0);
+  // The mean of many points is 1/2 in each dimension (uniformity).
+  Vec2 sum(0.0);
+  for (uint32_t i = 0; i < 4096; ++i) sum += sobol_owen_2d(i, 12345);
+  EXPECT_NEAR(sum.x / 4096, 0.5, 1e-3);
+  EXPECT_NEAR(sum.y / 4096, 0.5, 1e-3);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -27,7 +28,10 @@ std::string ProgressReporter::line(bool final) const {
   const double elapsed = control_.elapsed_s();
   const double done = static_cast<double>(control_.samples_done.load());
   const double total = static_cast<double>(control_.samples_total);
-  const double frac = total > 0 ? std::min(1.0, done / total) : 0.0;
+  double frac = total > 0 ? std::min(1.0, done / total) : 0.0;
+  // Under a time budget the render ends when the time does, if not before.
+  if (control_.time_budget_s && *control_.time_budget_s > 0)
+    frac = std::max(frac, std::min(1.0, elapsed / *control_.time_budget_s));
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : -1.0;
   const double rays = static_cast<double>(control_.rays_traced.load());
   const std::string rate = elapsed > 0 ? fmt::format("{:.2f} Msamples/s, {:.2f} Mrays/s",
@@ -57,8 +61,10 @@ void ProgressReporter::run() {
       continue;
     }
     const double total = static_cast<double>(control_.samples_total);
-    const int decile =
-        total > 0 ? static_cast<int>(10.0 * control_.samples_done.load() / total) : 0;
+    double progress = total > 0 ? control_.samples_done.load() / total : 0.0;
+    if (control_.time_budget_s && *control_.time_budget_s > 0)
+      progress = std::max(progress, control_.elapsed_s() / *control_.time_budget_s);
+    const int decile = static_cast<int>(10.0 * std::min(progress, 1.0));
     const auto now = std::chrono::steady_clock::now();
     if ((decile > last_decile && decile < 10) || now - last_print > 10s) {
       std::fprintf(stderr, "%s\n", line(false).c_str());

@@ -52,6 +52,53 @@ double hashed_unit(uint32_t i, uint32_t p) {
 }
 }  // namespace
 
+namespace {
+// Burley 2020, Listing 1-3: a Laine-Karras style hash that only lets higher bits affect lower
+// ones, applied to the bit-reversed value, is a nested uniform (Owen) scramble.
+uint32_t reverse_bits(uint32_t x) {
+  x = (x << 16) | (x >> 16);
+  x = ((x & 0x00ff00ffu) << 8) | ((x & 0xff00ff00u) >> 8);
+  x = ((x & 0x0f0f0f0fu) << 4) | ((x & 0xf0f0f0f0u) >> 4);
+  x = ((x & 0x33333333u) << 2) | ((x & 0xccccccccu) >> 2);
+  x = ((x & 0x55555555u) << 1) | ((x & 0xaaaaaaaau) >> 1);
+  return x;
+}
+uint32_t laine_karras_permutation(uint32_t x, uint32_t seed) {
+  x += seed;
+  x ^= x * 0x6c50b47cu;
+  x ^= x * 0xb82f1e52u;
+  x ^= x * 0xc7afe638u;
+  x ^= x * 0x8d22f6e6u;
+  return x;
+}
+uint32_t nested_uniform_scramble(uint32_t x, uint32_t seed) {
+  return reverse_bits(laine_karras_permutation(reverse_bits(x), seed));
+}
+uint32_t hash_u32(uint32_t x) {  // lowbias32 (C. Wellons, "Hash Prospector")
+  x ^= x >> 16;
+  x *= 0x7feb352du;
+  x ^= x >> 15;
+  x *= 0x846ca68bu;
+  x ^= x >> 16;
+  return x;
+}
+// Sobol' dimension 1 (direction numbers v_k = 2^31 >> k combined by v ^= v >> 1; Joe & Kuo).
+uint32_t sobol_dimension1(uint32_t i) {
+  uint32_t r = 0;
+  for (uint32_t v = 1u << 31; i != 0; i >>= 1, v ^= v >> 1)
+    if (i & 1u) r ^= v;
+  return r;
+}
+}  // namespace
+
+Vec2 sobol_owen_2d(uint32_t index, uint32_t seed) {
+  // Burley 2020, Listing 5 (shuffled_scrambled_sobol2d).
+  const uint32_t i = nested_uniform_scramble(index, seed);
+  const uint32_t x = nested_uniform_scramble(reverse_bits(i), hash_u32(seed ^ 0xa511e9b3u));
+  const uint32_t y = nested_uniform_scramble(sobol_dimension1(i), hash_u32(seed ^ 0x63d83595u));
+  return Vec2(static_cast<double>(x) * 0x1.0p-32, static_cast<double>(y) * 0x1.0p-32);
+}
+
 Vec2 cmj_sample(uint32_t s, uint32_t n_samples, uint32_t pattern) {
   // Kensler 2013, Listing 4 ("cmj"), aspect ratio 1.
   const auto m = static_cast<uint32_t>(std::sqrt(static_cast<double>(n_samples)));

@@ -16,6 +16,13 @@ uint32_t permute_index(uint32_t i, uint32_t len, uint32_t pattern);
 // Stratified in both the 1-D projections and an m x n grid with m n >= N, for any N.
 Vec2 cmj_sample(uint32_t s, uint32_t n_samples, uint32_t pattern);
 
+// Point `index` of the first two dimensions of the Sobol' sequence (the (0,2)-sequence: van der
+// Corput and Sobol's second dimension), Owen-scrambled by hashing with `seed` (Burley 2020,
+// "Practical Hash-based Owen Scrambling", JCGT 9(4)): every prefix of 2^k points is stratified
+// in every 2^a x 2^b grid with a + b = k, whatever the final sample count, so progressive passes
+// stay well distributed. The index is shuffled too, so different seeds give independent sets.
+Vec2 sobol_owen_2d(uint32_t index, uint32_t seed);
+
 // Uniform point on the unit disk by Shirley & Chiu's concentric map (1997).
 Vec2 sample_disk_concentric(const Vec2& u);
 

@@ -1,5 +1,10 @@
 #include "candela/film/film.h"
 
+#include <istream>
+#include <limits>
+#include <ostream>
+#include <stdexcept>
+
 #include "candela/core/error.h"
 
 namespace candela {
@@ -9,9 +14,23 @@ Film::Film(int width, int height)
   CANDELA_CHECK(width > 0 && height > 0);
 }
 
+void Film::enable_aovs() {
+  if (aovs_.size() == 0) aovs_ = LargeBuffer<Aov>(pixels_.size());
+}
+
 Color Film::pixel(int x, int y) const {
-  const Pixel& p = pixels_[static_cast<size_t>(y) * width_ + x];
+  const Pixel& p = pixels_[index(x, y)];
   return p.count ? p.sum / static_cast<double>(p.count) : Color(0.0);
+}
+
+Color Film::pixel_variance(int x, int y) const {
+  const Pixel& p = pixels_[index(x, y)];
+  if (p.count < 2) return Color(0.0);
+  const double n = p.count;
+  const Color mean = p.sum / n;
+  // s^2 = (sum x^2 - n mean^2) / (n - 1); the variance of the mean is s^2 / n.
+  const Color s2 = glm::max(Color(0.0), (p.sum_sq - n * mean * mean) / (n - 1.0));
+  return s2 / n;
 }
 
 uint64_t Film::total_samples() const {
@@ -25,6 +44,73 @@ Image Film::resolve() const {
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) img.set(x, y, pixel(x, y));
   return img;
+}
+
+std::vector<ImageLayer> Film::aov_layers() const {
+  const size_t n = pixels_.size();
+  std::vector<ImageLayer> layers;
+  const auto layer = [&](const char* name, std::vector<std::string> channels) -> ImageLayer& {
+    layers.push_back(ImageLayer{name, std::move(channels), {}});
+    layers.back().data.reserve(n * layers.back().channels.size());
+    return layers.back();
+  };
+  const auto push3 = [](ImageLayer& l, const Vec3& v) {
+    for (int c = 0; c < 3; ++c) l.data.push_back(static_cast<float>(v[c]));
+  };
+  if (has_aovs()) {
+    ImageLayer& albedo = layer("albedo", {"R", "G", "B"});
+    for (size_t i = 0; i < n; ++i)
+      push3(albedo, pixels_[i].count ? aovs_[i].albedo / double(pixels_[i].count) : Color(0.0));
+    ImageLayer& normal = layer("normal", {"X", "Y", "Z"});
+    for (size_t i = 0; i < n; ++i) {
+      const double len = glm::length(aovs_[i].normal);
+      push3(normal, len > 0.0 ? aovs_[i].normal / len : Vec3(0.0));
+    }
+    ImageLayer& depth = layer("depth", {"Z"});
+    for (size_t i = 0; i < n; ++i)
+      depth.data.push_back(aovs_[i].hits ? static_cast<float>(aovs_[i].depth / aovs_[i].hits)
+                                         : std::numeric_limits<float>::infinity());
+  }
+  ImageLayer& samples = layer("samples", {"Y"});
+  for (size_t i = 0; i < n; ++i) samples.data.push_back(static_cast<float>(pixels_[i].count));
+  ImageLayer& variance = layer("variance", {"R", "G", "B"});
+  for (int y = 0; y < height_; ++y)
+    for (int x = 0; x < width_; ++x) push3(variance, pixel_variance(x, y));
+  return layers;
+}
+
+namespace {
+template <typename T>
+void write_raw(std::ostream& out, const T* data, size_t count) {
+  out.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(count * sizeof(T)));
+}
+template <typename T>
+void read_raw(std::istream& in, T* data, size_t count) {
+  const auto bytes = static_cast<std::streamsize>(count * sizeof(T));
+  if (!in.read(reinterpret_cast<char*>(data), bytes) || in.gcount() != bytes)
+    throw std::runtime_error("film data is truncated");
+}
+}  // namespace
+
+void Film::save(std::ostream& out) const {
+  const int32_t header[3] = {width_, height_, has_aovs() ? 1 : 0};
+  write_raw(out, header, 3);
+  write_raw(out, pixels_.begin(), pixels_.size());
+  if (has_aovs()) write_raw(out, aovs_.begin(), aovs_.size());
+}
+
+void Film::load(std::istream& in) {
+  int32_t header[3];
+  read_raw(in, header, 3);
+  if (header[0] != width_ || header[1] != height_)
+    throw std::runtime_error("film is " + std::to_string(header[0]) + "x" +
+                             std::to_string(header[1]) + ", expected " + std::to_string(width_) +
+                             "x" + std::to_string(height_));
+  read_raw(in, pixels_.begin(), pixels_.size());
+  if (header[2]) {
+    enable_aovs();
+    read_raw(in, aovs_.begin(), aovs_.size());
+  }
 }
 
 }  // namespace candela

@@ -1,8 +1,12 @@
-// The accumulation film: per pixel the sum of radiance samples and their count (box filter).
-// Tiles write disjoint pixels, so add_sample needs no locking.
+// The accumulation film: per pixel the sum of radiance samples, the sum of their squares (for
+// the variance estimate) and their count (box filter), plus optional arbitrary output variables
+// (AOVs: albedo, shading normal, depth of the first hit). Tiles write disjoint pixels, so the
+// add_* calls need no locking. The whole state can be saved and loaded exactly (checkpoints).
 #pragma once
 
 #include <cstdint>
+#include <iosfwd>
+#include <string>
 #include <vector>
 
 #include "candela/core/large_buffer.h"
@@ -30,6 +34,22 @@ struct Image {
   }
 };
 
+// One extra layer of an EXR file beside the beauty image: `channels` names (e.g. {"R","G","B"}
+// or {"Z"}) stored as "<name>.<channel>", interleaved float data, width x height pixels.
+struct ImageLayer {
+  std::string name;
+  std::vector<std::string> channels;
+  std::vector<float> data;
+};
+
+// What the first hit of one camera sample saw, for the AOV layers.
+struct AovSample {
+  Color albedo{0.0};   // directional albedo of the BSDF towards the camera (emission excluded)
+  Vec3 normal{0.0};    // unit shading normal on the camera's side (0 for a miss)
+  double depth = 0.0;  // distance along the camera ray; only counted when `hit`
+  bool hit = false;
+};
+
 class Film {
  public:
   Film(int width, int height);
@@ -38,27 +58,60 @@ class Film {
   int height() const { return height_; }
 
   void add_sample(int x, int y, const Color& radiance) {
-    Pixel& p = pixels_[static_cast<size_t>(y) * width_ + x];
+    Pixel& p = pixels_[index(x, y)];
     p.sum += radiance;
+    p.sum_sq += radiance * radiance;
     p.count += 1;
   }
-  uint32_t sample_count(int x, int y) const {
-    return pixels_[static_cast<size_t>(y) * width_ + x].count;
+  // Turns on the AOV buffers (albedo, normal, depth); call before the first add_aov.
+  void enable_aovs();
+  bool has_aovs() const { return aovs_.size() != 0; }
+  void add_aov(int x, int y, const AovSample& s) {
+    Aov& a = aovs_[index(x, y)];
+    a.albedo += s.albedo;
+    a.normal += s.normal;
+    if (s.hit) {
+      a.depth += s.depth;
+      a.hits += 1;
+    }
   }
+
+  uint32_t sample_count(int x, int y) const { return pixels_[index(x, y)].count; }
   // Mean of the samples so far; black for a pixel with none (an interrupted render).
   Color pixel(int x, int y) const;
+  // Estimated variance of that mean, per channel: s^2 / n with the unbiased sample variance s^2
+  // (0 for fewer than 2 samples).
+  Color pixel_variance(int x, int y) const;
   uint64_t total_samples() const;
 
   Image resolve() const;
+  // The AOV layers for an EXR file: "albedo" (R,G,B), "normal" (X,Y,Z), "depth" (Z; +inf where
+  // no sample hit), "samples" (Y: sample count), "variance" (R,G,B: pixel_variance). Albedo and
+  // normal only if enable_aovs() was called.
+  std::vector<ImageLayer> aov_layers() const;
+
+  // Exact binary state (every sum bit for bit), for checkpoints (render/checkpoint.h).
+  void save(std::ostream& out) const;
+  // Replaces this film's state; throws std::runtime_error on a size mismatch or short data.
+  void load(std::istream& in);
 
  private:
+  size_t index(int x, int y) const { return static_cast<size_t>(y) * width_ + x; }
   struct Pixel {  // all-zero bytes = no samples (LargeBuffer)
     Color sum;
+    Color sum_sq;
     uint32_t count;
+  };
+  struct Aov {
+    Color albedo;
+    Vec3 normal;
+    double depth;
+    uint32_t hits;
   };
   int width_;
   int height_;
   LargeBuffer<Pixel> pixels_;
+  LargeBuffer<Aov> aovs_;
 };
 
 }  // namespace candela

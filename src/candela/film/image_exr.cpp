@@ -47,7 +47,7 @@ class MemoryIStream : public Imf::IStream {
 
 }  // namespace
 
-std::string encode_exr(const Image& image) {
+std::string encode_exr(const Image& image, const std::vector<ImageLayer>& layers) {
   Imf::Header header(image.width, image.height);
   header.compression() = Imf::ZIP_COMPRESSION;
   // OpenEXR only reads through the slices' pointers when writing.
@@ -59,6 +59,20 @@ std::string encode_exr(const Image& image) {
     header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
     frame_buffer.insert(names[c],
                         Imf::Slice(Imf::FLOAT, base + c * sizeof(float), kPixelStride, row_stride));
+  }
+  const size_t pixels = static_cast<size_t>(image.width) * image.height;
+  for (const ImageLayer& layer : layers) {
+    const size_t nc = layer.channels.size();
+    if (layer.data.size() != nc * pixels)
+      throw std::runtime_error(fmt::format("layer '{}' has {} values, expected {}", layer.name,
+                                           layer.data.size(), nc * pixels));
+    char* layer_base = reinterpret_cast<char*>(const_cast<float*>(layer.data.data()));
+    for (size_t c = 0; c < nc; ++c) {
+      const std::string name = layer.name + "." + layer.channels[c];
+      header.channels().insert(name, Imf::Channel(Imf::FLOAT));
+      frame_buffer.insert(name, Imf::Slice(Imf::FLOAT, layer_base + c * sizeof(float),
+                                           nc * sizeof(float), nc * sizeof(float) * image.width));
+    }
   }
   Imf::StdOSStream stream;
   {

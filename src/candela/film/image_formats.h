@@ -5,6 +5,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "candela/film/film.h"
 
@@ -13,8 +14,9 @@ namespace candela::image_format {
 // Each decoder throws std::exception (std::runtime_error, or Iex::BaseExc from OpenEXR) whose
 // what() is the reason without the path.
 
-// OpenEXR, 32-bit float R, G, B, ZIP compression (image_exr.cpp).
-std::string encode_exr(const Image& image);
+// OpenEXR, 32-bit float R, G, B (and each layer's "<name>.<channel>"), ZIP compression
+// (image_exr.cpp).
+std::string encode_exr(const Image& image, const std::vector<ImageLayer>& layers = {});
 // Any R, G, B or Y channels, half, float or uint; `name` only appears in OpenEXR's messages.
 Image decode_exr(std::string_view bytes, const std::string& name);
 

@@ -117,7 +117,8 @@ std::string read_file(const std::string& path) {
 
 }  // namespace
 
-void write_image(const std::string& path, const Image& image, const WriteOptions& options) {
+void write_image(const std::string& path, const Image& image, const WriteOptions& options,
+                 const std::vector<ImageLayer>& layers) {
   CANDELA_CHECK(image.width > 0 && image.height > 0 &&
                 image.rgb.size() == static_cast<size_t>(3) * image.width * image.height);
   const ImageFormat format = image_format_for_writing(path);
@@ -125,7 +126,7 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
   try {
     switch (format) {
       case ImageFormat::kExr:
-        bytes = image_format::encode_exr(image);
+        bytes = image_format::encode_exr(image, layers);
         break;
       case ImageFormat::kPfm:
         bytes = image_format::encode_pfm(image);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "candela/film/film.h"
 
@@ -18,7 +19,10 @@ struct WriteOptions {
 
 // Chooses the format from the extension; throws InputError for an unknown extension (naming
 // the valid ones) or an unwritable file.
-void write_image(const std::string& path, const Image& image, const WriteOptions& options = {});
+// `layers` (AOVs) go into EXR files beside R, G, B as "<layer>.<channel>"; the other formats
+// hold the beauty image alone.
+void write_image(const std::string& path, const Image& image, const WriteOptions& options = {},
+                 const std::vector<ImageLayer>& layers = {});
 Image read_image(const std::string& path);
 
 // sRGB transfer function (IEC 61966-2-1) and its inverse.

@@ -44,7 +44,7 @@ void LocalIntegrator::render(Film& film, RenderControl& control) {
   const int width = film.width();
   const uint64_t seed = seed_;
   const int spp = control.spp;
-  run_tiled_passes(film.width(), film.height(), control, [&](const Tile& tile, int pass) {
+  run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
     Ray rays[kTileSize * kTileSize];
     std::optional<Hit> hits[kTileSize * kTileSize];
     int n = 0;

@@ -3,6 +3,7 @@
 #include "candela/core/error.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local.h"
+#include "candela/integrators/path.h"
 #include "candela/integrators/whitted.h"
 
 namespace candela {
@@ -17,6 +18,10 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "Whitted recursive ray tracing: local term + k_r reflected + k_t refracted, shadow rays "
        "(seed chapter 6.4.2)",
        whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true},
+      {"path",
+       "Monte Carlo path tracing of the rendering equation: next-event estimation with MIS, "
+       "Russian roulette (seed chapter 6.2, 6.4.1)",
+       path_settings_schema(), [] { return std::make_unique<PathIntegrator>(); }},
   };
   return registry;
 }

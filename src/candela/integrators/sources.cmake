@@ -6,4 +6,5 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/local.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ray_tree.cpp
   ${CMAKE_CURRENT_LIST_DIR}/whitted.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path.cpp
 )

@@ -32,7 +32,6 @@ std::vector<SettingSpec> whitted_settings_schema() {
   return schema;
 }
 
-
 SpecularSplit specular_split(const Material& material, const Scene& scene, const Vec3& wo,
                              const Hit& hit, bool radiance_scaling) {
   const auto at_uv = [&](const ColorParam& c) { return eval_color(c, scene, hit.uv); };
@@ -173,7 +172,7 @@ Color WhittedIntegrator::pixel_value(int x, int y, int pass, int spp, uint64_t* 
 
 void WhittedIntegrator::render(Film& film, RenderControl& control) {
   spp_ = control.spp;
-  run_tiled_passes(film.width(), film.height(), control, [&](const Tile& tile, int pass) {
+  run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
     uint64_t rays = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x)

@@ -1,5 +1,6 @@
 #include "candela/lights/environment.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "candela/film/image_io.h"
@@ -44,12 +45,26 @@ Color bilinear(const Image& img, const Vec2& uv) {
 }  // namespace
 
 Color Environment::radiance(const Vec3& direction) const {
+  if (maps_.empty()) return constant_;
+  return radiance_equirect(direction_to_equirect(direction));
+}
+
+Color Environment::radiance_equirect(const Vec2& uv) const {
   Color L = constant_;
-  if (!maps_.empty()) {
-    const Vec2 uv = direction_to_equirect(direction);
-    for (const Map& m : maps_) L += m.scale * bilinear(m.image, uv);
-  }
+  for (const Map& m : maps_) L += m.scale * bilinear(m.image, uv);
   return L;
+}
+
+int Environment::map_width() const {
+  int w = 0;
+  for (const Map& m : maps_) w = std::max(w, m.image.width);
+  return w;
+}
+
+int Environment::map_height() const {
+  int h = 0;
+  for (const Map& m : maps_) h = std::max(h, m.image.height);
+  return h;
 }
 
 }  // namespace candela

@@ -21,6 +21,15 @@ class Environment {
   bool empty() const { return constant_ == Color(0.0) && maps_.empty(); }
   // Radiance arriving along -direction, i.e. seen looking along the unit `direction`.
   Color radiance(const Vec3& direction) const;
+  // The same sum looked up at equirect coordinates uv directly (u wraps, v clamps), so that
+  // points on the poles keep their u: radiance(d) == radiance_equirect(direction_to_equirect(d)).
+  Color radiance_equirect(const Vec2& uv) const;
+
+  const Color& constant() const { return constant_; }  // the sum of the constant environments
+  bool has_maps() const { return !maps_.empty(); }
+  // The finest resolution among the maps: the largest width and the largest height (0 if none).
+  int map_width() const;
+  int map_height() const;
 
  private:
   struct Map {

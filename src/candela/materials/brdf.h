@@ -9,7 +9,9 @@ namespace candela {
 
 // At surface point `uv` (textured colours are evaluated there against the scene's textures).
 // wo: unit direction towards the viewer, wi: unit direction towards the light, n: unit shading
-// normal on wo's side. Returns f_r in 1/sr; 0 if wi is below the surface.
+// normal on wo's side. Returns f_r in 1/sr; 0 if wi is below the surface. A thin wrapper over
+// Bsdf::eval (materials/bsdf.h), the one definition of each BRDF; in particular Phong's k_d and
+// k_s are scaled by phong_energy_scale there.
 Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, const Vec3& wo,
                 const Vec3& wi, const Vec3& n);
 

@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include "candela/core/error.h"
+#include "candela/core/log.h"
+#include "candela/render/checkpoint.h"
 
 namespace candela {
 
@@ -16,25 +18,35 @@ const IntegratorInfo& resolve_integrator(const Scene& scene) {
   }
 }
 
-RenderResult render_scene(const Scene& scene, RenderControl& control) {
+RenderResult render_scene(const Scene& scene, RenderControl& control,
+                          const std::string& resume_checkpoint) {
   const IntegratorInfo* info = &resolve_integrator(scene);
   RenderResult result;
   result.integrator = info->name;
   std::unique_ptr<Integrator> integrator = info->create();
-  if (control.spp <= 0) control.spp = scene.render.spp.value_or(integrator->default_spp());
   if (!control.time_budget_s) control.time_budget_s = scene.render.time_budget_s;
+  result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height);
+  if (!resume_checkpoint.empty()) {
+    const CheckpointInfo info = read_checkpoint(resume_checkpoint, scene, *result.film);
+    if (control.spp <= 0) control.spp = info.spp;
+    log_info("resuming from '{}': {} samples done", resume_checkpoint, info.samples);
+  }
+  if (control.spp <= 0)
+    control.spp = scene.render.spp.value_or(control.time_budget_s ? kUnlimitedSpp
+                                                                  : integrator->default_spp());
   result.spp = control.spp;
 
   const auto t0 = std::chrono::steady_clock::now();
   integrator->prepare(scene);
   const auto t1 = std::chrono::steady_clock::now();
-  result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height);
   control.start = std::chrono::steady_clock::now();
   if (!control.cancel) integrator->render(*result.film, control);
   const auto t2 = std::chrono::steady_clock::now();
   result.prepare_s = std::chrono::duration<double>(t1 - t0).count();
   result.render_s = std::chrono::duration<double>(t2 - t1).count();
   result.interrupted = control.cancel.load();
+  result.complete = result.film->total_samples() ==
+                    static_cast<uint64_t>(scene.camera.width) * scene.camera.height * control.spp;
   result.display_referred = integrator->display_referred();
   result.prepared = std::move(integrator);
   return result;

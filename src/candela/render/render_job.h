@@ -20,6 +20,7 @@ struct RenderResult {
   std::string integrator;
   int spp = 0;                    // the budget asked for
   bool interrupted = false;       // cancelled before the budget was met
+  bool complete = false;          // every pixel has spp samples
   bool display_referred = false;  // see Integrator::display_referred
   double prepare_s = 0.0;
   double render_s = 0.0;
@@ -29,9 +30,15 @@ struct RenderResult {
 // pointer it came from (if it came from the file) and the known names.
 const IntegratorInfo& resolve_integrator(const Scene& scene);
 
+// The sample budget of a render with a time budget and no sample count: until time runs out.
+inline constexpr int kUnlimitedSpp = 1 << 30;
+
 // Throws InputError for an unknown integrator (naming where its name came from and the known
-// ones) or settings the integrator cannot honour. `control.spp` is set from the scene or the
-// integrator's default if it is 0.
-RenderResult render_scene(const Scene& scene, RenderControl& control);
+// ones) or settings the integrator cannot honour. `control.spp` is set, if it is 0, from the
+// checkpoint, else from the scene, else kUnlimitedSpp under a time budget, else the
+// integrator's default. A non-empty `resume_checkpoint` (render/checkpoint.h) is loaded into the
+// film first and the render continues from it.
+RenderResult render_scene(const Scene& scene, RenderControl& control,
+                          const std::string& resume_checkpoint = "");
 
 }  // namespace candela

@@ -1,5 +1,6 @@
 #include "candela/render/render_loop.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "candela/core/parallel.h"
@@ -18,20 +19,29 @@ Vec2 pixel_sample(uint64_t seed, int x, int y, int width, int pass, int spp) {
                     static_cast<uint32_t>(pixel_seed(seed, x, y, width)));
 }
 
-int run_tiled_passes(int width, int height, RenderControl& control,
-                     const std::function<void(const Tile&, int pass)>& fn, int first_pass) {
+int run_tiled_passes(const Film& film, RenderControl& control,
+                     const std::function<void(const Tile&, int pass)>& fn) {
+  const int width = film.width(), height = film.height();
   std::vector<Tile> tiles;
   for (int y = 0; y < height; y += kTileSize)
     for (int x = 0; x < width; x += kTileSize)
       tiles.push_back(Tile{x, y, std::min(x + kTileSize, width), std::min(y + kTileSize, height)});
-  control.samples_total = static_cast<uint64_t>(width) * height * (control.spp - first_pass);
-  int passes = 0;
+  int first_pass = control.spp;
+  uint64_t remaining = 0;
+  for (const Tile& t : tiles) {
+    const int done = static_cast<int>(film.sample_count(t.x0, t.y0));
+    first_pass = std::min(first_pass, done);
+    remaining += static_cast<uint64_t>(t.pixel_count()) * std::max(0, control.spp - done);
+  }
+  control.samples_total = remaining;
+  int passes = first_pass;
   for (int pass = first_pass; pass < control.spp; ++pass) {
     if (control.cancel || control.out_of_time()) break;
     parallel_for(static_cast<int>(tiles.size()), [&](int i) {
-      if (control.cancel) return;
-      fn(tiles[i], pass);
-      control.samples_done += tiles[i].pixel_count();
+      const Tile& tile = tiles[i];
+      if (control.cancel || static_cast<int>(film.sample_count(tile.x0, tile.y0)) > pass) return;
+      fn(tile, pass);
+      control.samples_done += tile.pixel_count();
     });
     if (control.cancel) break;
     ++passes;

@@ -7,6 +7,7 @@
 #include <functional>
 
 #include "candela/core/math.h"
+#include "candela/film/film.h"
 #include "candela/render/render_control.h"
 
 namespace candela {
@@ -18,10 +19,12 @@ struct Tile {
 
 inline constexpr int kTileSize = 16;
 
-// Runs passes [first_pass, control.spp) and calls fn(tile, pass) for every tile of each pass.
-// Returns the number of complete passes done (fewer than spp if cancelled or out of time).
-int run_tiled_passes(int width, int height, RenderControl& control,
-                     const std::function<void(const Tile&, int pass)>& fn, int first_pass = 0);
+// Runs passes up to control.spp over `film` and calls fn(tile, pass) for every tile of each pass
+// that the film does not have yet: a tile is always finished once started, so its pixels share
+// one sample count, and a film loaded from a checkpoint continues exactly where it stopped.
+// Returns the number of passes completed over the whole image.
+int run_tiled_passes(const Film& film, RenderControl& control,
+                     const std::function<void(const Tile&, int pass)>& fn);
 
 // Seed for pixel (x, y) of an image of `width` in render `seed`: the same pixel gets the same
 // random numbers whatever the thread count or tile order.

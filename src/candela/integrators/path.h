@@ -1,0 +1,54 @@
+// `path`: unidirectional path tracing of the rendering equation (Kajiya 1986; the seed chapter
+// sections 6.2 and 6.4.1): L_o = L_e + integral f_r L_i cos theta dw, estimated as the Neumann
+// series sum_m K^m L_e, one application of the transport operator K per bounce. At each
+// non-delta vertex one light is sampled (next-event estimation, picked by power) and one BSDF
+// direction; both estimates of emitted radiance are combined by multiple importance sampling
+// with the power heuristic (Veach & Guibas 1995); delta lights are reached by light sampling
+// only and delta BSDFs by BSDF sampling only. Russian roulette after `rr_depth` bounces (pbrt 4e
+// section 13.3 / 14.1.3). Light paths L (D|G|S)* E.
+//
+// Settings (render.path): rr_depth, strategy (mis | light | bsdf), aovs; render.max_depth
+// (default 16, -1 = unbounded) is the number of bounces: 0 = emission seen directly, 1 = direct
+// lighting.
+#pragma once
+
+#include <atomic>
+#include <memory>
+
+#include "candela/camera/camera.h"
+#include "candela/geometry/accel.h"
+#include "candela/integrators/integrator.h"
+#include "candela/lights/light_sampler.h"
+
+namespace candela {
+
+std::vector<SettingSpec> path_settings_schema();
+
+class Pcg32;
+
+class PathIntegrator : public Integrator {
+ public:
+  enum class Strategy { kMis, kLight, kBsdf };
+
+  void prepare(const Scene& scene) override;
+  void render(Film& film, RenderControl& control) override;
+  int default_spp() const override { return 64; }
+
+  // Radiance arriving along `ray` (a camera ray), with the first hit's AOV sample in *aov.
+  Color radiance(const Ray& ray, Pcg32& rng, uint64_t* rays, AovSample* aov) const;
+  // Non-finite radiance samples replaced by black in the last render().
+  uint64_t invalid_samples() const { return invalid_samples_; }
+
+ private:
+  const Scene* scene_ = nullptr;
+  std::unique_ptr<Accel> accel_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<LightSampler> lights_;
+  int max_depth_ = 16;
+  int rr_depth_ = 3;
+  Strategy strategy_ = Strategy::kMis;
+  bool aovs_ = true;
+  uint64_t invalid_samples_ = 0;
+};
+
+}  // namespace candela

@@ -11,7 +11,7 @@ W, H = 512, 256
 SUN_ELEV, SUN_AZIM = math.radians(35.0), math.radians(-40.0)
 SUN = (math.cos(SUN_ELEV) * math.sin(SUN_AZIM), math.sin(SUN_ELEV),
        -math.cos(SUN_ELEV) * math.cos(SUN_AZIM))
-SUN_COS = math.cos(math.radians(1.5))  # angular radius 1.5 degrees
+SUN_COS = math.cos(math.radians(3.0))  # angular radius 3 degrees
 
 
 def radiance(d):
@@ -23,7 +23,7 @@ def radiance(d):
     c = sum(a * b for a, b in zip(d, SUN))
     glow = 0.6 * max(c, 0.0) ** 64
     if c >= SUN_COS:
-        return (2000.0, 1800.0, 1500.0)
+        return (500.0, 450.0, 375.0)
     return tuple(0.8 * s + glow * w for s, w in zip(sky, (1.0, 0.8, 0.5)))
 
 

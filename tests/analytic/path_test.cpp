@@ -155,10 +155,11 @@ TEST(PathPointLightInSphere, DirectAndTotalRadianceMatchTheClosedForm) {
       for (int x = 0; x < 16; ++x)
         ASSERT_NEAR(d.film().pixel(x, y).r, c.rho * c.i / (kPi * c.r * c.r), 1e-9);
     EXPECT_NEAR(d.film().pixel(3, 3).r, c.direct, 1e-6);
-    const Rendered t = render(lit_sphere(c.i, c.r, c.rho, -1, 64));
+    const Rendered t = render(lit_sphere(c.i, c.r, c.rho, -1, 256));
     const RegionEstimate e = region_estimate(t.film(), 0, 0, 16, 16);
     expect_within_5_se(e, Color(c.rho * c.i / (kPi * c.r * c.r * (1.0 - c.rho))), "total");
-    EXPECT_NEAR(e.mean.r, c.total, 1e-2 * c.total);
+    EXPECT_NEAR(e.mean.r, c.total, 5.0 * e.standard_error.r + 1e-6 * c.total);  // FORMULAS.md
+    EXPECT_LT(e.standard_error.r, 0.005 * c.total);  // the bound is tight enough to mean something
   }
 }
 

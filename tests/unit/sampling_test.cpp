@@ -122,3 +122,31 @@ TEST(SobolOwen, DifferentSeedsGiveDifferentPoints) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+// The concentric map with its polynomial sine and cosine equals Shirley & Chiu's formula
+// evaluated with libm's std::cos / std::sin to 1e-14.
+TEST(Warps, ConcentricDiskMatchesTheLibmFormula) {
+  Pcg32 rng(3, 9);
+  for (int i = 0; i < 100000; ++i) {
+    const Vec2 u(rng.next_double(), rng.next_double());
+    const Vec2 o = 2.0 * u - Vec2(1.0);
+    double r, theta;
+    if (std::abs(o.x) > std::abs(o.y)) {
+      r = o.x;
+      theta = (kPi / 4.0) * (o.y / o.x);
+    } else {
+      r = o.y;
+      theta = kPi / 2.0 - (kPi / 4.0) * (o.x / o.y);
+    }
+    const Vec2 expected = r * Vec2(std::cos(theta), std::sin(theta));
+    const Vec2 got = sample_disk_concentric(u);
+    ASSERT_NEAR(got.x, expected.x, 1e-14) << u.x << " " << u.y;
+    ASSERT_NEAR(got.y, expected.y, 1e-14) << u.x << " " << u.y;
+  }
+}
+
+}  // namespace
+}  // namespace candela

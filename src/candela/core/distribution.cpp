@@ -50,9 +50,10 @@ double Distribution1D::pdf(double x) const {
 
 namespace {
 // u clamped to [0, 1): NaN and negative values become 0, 1 and above the largest double below 1.
+constexpr double kOneMinusUlp = 0x1.fffffffffffffp-1;  // the largest double below 1
 double clamp_unit(double u) {
   if (!(u > 0.0)) return 0.0;
-  return std::min(u, std::nextafter(1.0, 0.0));
+  return std::min(u, kOneMinusUlp);
 }
 }  // namespace
 
@@ -86,7 +87,7 @@ double Distribution1D::sample_continuous(double u, double* pdf_out, size_t* cell
   double x = (static_cast<double>(i) + du) / static_cast<double>(n);
   // Rounding may give x = 1 or put x in a neighbouring cell; nudge it back so that x < 1 and
   // pdf(x) is this sample's pdf.
-  x = std::min(x, std::nextafter(1.0, 0.0));
+  x = std::min(x, kOneMinusUlp);
   while (cell(x) < i) x = std::nextafter(x, 1.0);
   while (cell(x) > i) x = std::nextafter(x, 0.0);
   if (pdf_out) *pdf_out = width * static_cast<double>(n);

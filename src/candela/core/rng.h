@@ -49,6 +49,10 @@ class Pcg32 {
     return static_cast<double>((hi << 26) | lo) * 0x1.0p-53;
   }
 
+  // Uniform double in [0, 1) with 32 random bits from one output (the resolution of a float
+  // sampler, as in pbrt-v4): half the cost of next_double.
+  double next_float01() { return static_cast<double>(next_u32()) * 0x1.0p-32; }
+
   // Uniform integer in [0, bound) without modulo bias (Lemire's rejection).
   uint32_t uniform_u32(uint32_t bound) {
     const uint32_t threshold = (~bound + 1u) % bound;

@@ -111,18 +111,42 @@ Vec2 cmj_sample(uint32_t s, uint32_t n_samples, uint32_t pattern) {
   return Vec2((sx + (sy + jx) / n) / m, (s + jy) / n_samples);
 }
 
+namespace {
+// (cos t, sin t) for |t| <= pi/4 by their Taylor polynomials to degree 14 and 15: the first
+// omitted terms are below (pi/4)^16/16! = 1.4e-15, so the result is within a few ulps of libm's
+// at a third of its cost (the concentric map only needs this range).
+Vec2 cos_sin_quarter(double t) {
+  const double t2 = t * t;
+  const double c =
+      1.0 + t2 * (-1.0 / 2 +
+                  t2 * (1.0 / 24 +
+                        t2 * (-1.0 / 720 +
+                              t2 * (1.0 / 40320 +
+                                    t2 * (-1.0 / 3628800 +
+                                          t2 * (1.0 / 479001600 + t2 * (-1.0 / 87178291200.0)))))));
+  const double s =
+      t * (1.0 +
+           t2 * (-1.0 / 6 +
+                 t2 * (1.0 / 120 +
+                       t2 * (-1.0 / 5040 +
+                             t2 * (1.0 / 362880 + t2 * (-1.0 / 39916800 +
+                                                        t2 * (1.0 / 6227020800.0 +
+                                                              t2 * (-1.0 / 1307674368000.0))))))));
+  return Vec2(c, s);
+}
+}  // namespace
+
 Vec2 sample_disk_concentric(const Vec2& u) {
+  // Shirley & Chiu 1997: the square's concentric squares onto the disk's circles. The angle is
+  // (pi/4)(y/x) in the sectors |x| > |y|, else pi/2 - (pi/4)(x/y); with cos(pi/2 - a) = sin a.
   const Vec2 o = 2.0 * u - Vec2(1.0);
   if (o.x == 0.0 && o.y == 0.0) return Vec2(0.0);
-  double r, theta;
   if (std::abs(o.x) > std::abs(o.y)) {
-    r = o.x;
-    theta = (kPi / 4.0) * (o.y / o.x);
-  } else {
-    r = o.y;
-    theta = kPi / 2.0 - (kPi / 4.0) * (o.x / o.y);
+    const Vec2 cs = cos_sin_quarter((kPi / 4.0) * (o.y / o.x));
+    return o.x * cs;
   }
-  return r * Vec2(std::cos(theta), std::sin(theta));
+  const Vec2 cs = cos_sin_quarter((kPi / 4.0) * (o.x / o.y));
+  return o.y * Vec2(cs.y, cs.x);
 }
 
 Vec3 sample_cosine_hemisphere(const Vec2& u) {

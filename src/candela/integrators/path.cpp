@@ -145,8 +145,8 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     // that a point on an emissive sphere is unambiguously inside or outside it.
     const Vec3 n = hit->n_shading;
     const Vec3 side = hit->front_face ? hit->n_geo : -hit->n_geo;
-    const double u_pick = rng.next_double();
-    const Vec2 u_light(rng.next_double(), rng.next_double());
+    const double u_pick = rng.next_float01();
+    const Vec2 u_light(rng.next_float01(), rng.next_float01());
     if (!bsdf.is_delta_only() && (use_light || strategy_ == Strategy::kBsdf)) {
       if (const auto ls = lights_->sample(hit->p, u_pick, u_light, side);
           ls && ls->pdf > 0.0 && !is_black(ls->li) && (use_light || ls->delta)) {
@@ -166,8 +166,8 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     }
 
     // BSDF sampling: the next vertex.
-    const double u_lobe = rng.next_double();
-    const Vec2 u_dir(rng.next_double(), rng.next_double());
+    const double u_lobe = rng.next_float01();
+    const Vec2 u_dir(rng.next_float01(), rng.next_float01());
     const std::optional<BsdfSample> bs = bsdf.sample(wo, u_lobe, u_dir);
     if (!bs || bs->pdf <= 0.0 || is_black(bs->f)) break;
     beta *= bs->f * (std::abs(glm::dot(bs->wi, n)) / bs->pdf);
@@ -185,7 +185,7 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     const double m = std::max(rr_beta.r, std::max(rr_beta.g, rr_beta.b));
     if (depth + 1 >= rr_depth_ && m < 1.0) {
       const double q = std::max(0.0, 1.0 - m);
-      if (rng.next_double() < q) break;
+      if (rng.next_float01() < q) break;
       beta /= 1.0 - q;
     }
     if (is_black(beta)) break;
@@ -207,7 +207,7 @@ void PathIntegrator::render(Film& film, RenderControl& control) {
         // the rest of the path from a PCG stream of its own per (pixel, pass).
         const Vec2 u = sobol_owen_2d(static_cast<uint32_t>(pass), static_cast<uint32_t>(ps));
         Pcg32 rng(hash_combine(ps, static_cast<uint64_t>(pass)), ps);
-        const Vec2 lens(rng.next_double(), rng.next_double());
+        const Vec2 lens(rng.next_float01(), rng.next_float01());
         const Ray ray = camera_->generate_ray(x + u.x, y + u.y, lens);
         AovSample aov;
         Color L = radiance(ray, rng, &rays, aovs_ ? &aov : nullptr);

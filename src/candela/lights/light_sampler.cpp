@@ -133,8 +133,9 @@ struct LightSampler::Impl {
                ? pick.pmf(static_cast<size_t>(light))
                : 0.0;
   }
-  std::optional<LightSample> sample_area(const AreaData& a, const Vec3& p, const Vec3& side,
-                                         const Vec2& u) const;
+  // Fills s (no copies of the ~130-byte sample on the hot path); false if nothing is sent.
+  bool sample_area(const AreaData& a, const Vec3& p, const Vec3& side, const Vec2& u,
+                   LightSample& s) const;
   double pdf_area(const AreaData& a, const Vec3& p, const Vec3& side, const Vec3& p_light,
                   const Vec3& n_front) const;
   double pdf_environment(const Vec3& d) const;
@@ -150,15 +151,14 @@ bool outside_sphere(const Vec3& center, double radius, const Vec3& p, const Vec3
 }
 }  // namespace
 
-std::optional<LightSample> LightSampler::Impl::sample_area(const AreaData& a, const Vec3& p,
-                                                           const Vec3& side, const Vec2& u) const {
-  LightSample s;
+bool LightSampler::Impl::sample_area(const AreaData& a, const Vec3& p, const Vec3& side,
+                                     const Vec2& u, LightSample& s) const {
   if (a.sphere) {
     const Vec3 to_center = a.center - p;
     const double dc2 = glm::dot(to_center, to_center);
     if (outside_sphere(a.center, a.radius, p, side)) {
       // A point on the sphere's outer surface sees none of it.
-      if (dc2 <= a.radius * a.radius * (1.0 + 1e-9)) return std::nullopt;
+      if (dc2 <= a.radius * a.radius * (1.0 + 1e-9)) return false;
       // Outside: a direction uniform in the cone of the visible cap, then the point it meets
       // (pbrt 4e section 6.2.4, Sphere::Sample(ctx, u)), with the stable 1 - cos theta_max.
       const double sin2_max = a.radius * a.radius / dc2;
@@ -184,12 +184,12 @@ std::optional<LightSample> LightSampler::Impl::sample_area(const AreaData& a, co
     } else {
       // Inside (or on) the sphere: uniform by area (pbrt 4e section 6.2.4); p sees the inside,
       // the back of the surface, which emits only if two-sided.
-      if (!a.two_sided[0]) return std::nullopt;
+      if (!a.two_sided[0]) return false;
       const Vec3 n = sample_uniform_sphere(u);
       s.p_light = a.center + a.radius * n;
       const Vec3 d = s.p_light - p;
       const double len = glm::length(d);
-      if (!(len > 0.0)) return std::nullopt;
+      if (!(len > 0.0)) return false;
       s.wi = d / len;
       s.n_light = glm::dot(n, s.wi) > 0.0 ? -n : n;
       s.li = a.radiance[0];
@@ -205,18 +205,18 @@ std::optional<LightSample> LightSampler::Impl::sample_area(const AreaData& a, co
     const double b0 = 1.0 - su, b1 = u.y * su;
     s.p_light = b0 * v[0] + b1 * v[1] + (1.0 - b0 - b1) * v[2];
     const Vec3 d = s.p_light - p;
-    const double len = glm::length(d);
-    if (!(len > 0.0)) return std::nullopt;
-    s.wi = d / len;
+    const double d2 = glm::dot(d, d);
+    if (!(d2 > 0.0)) return false;
+    const double len = std::sqrt(d2);
+    s.wi = d * (1.0 / len);
     const Vec3& n = a.normals[k];
     const double cos_front = -glm::dot(n, s.wi);  // > 0: p is on the front side
-    if (cos_front == 0.0 || (cos_front < 0.0 && !a.two_sided[k])) return std::nullopt;
+    if (cos_front == 0.0 || (cos_front < 0.0 && !a.two_sided[k])) return false;
     s.n_light = cos_front > 0.0 ? n : -n;
     s.li = a.radiance[k];
-    s.pdf = area_to_solid_angle_pdf(p, s.p_light, n, a.area);
+    s.pdf = d2 / (std::abs(cos_front) * a.area);  // area_to_solid_angle_pdf, reusing d and cos
   }
-  if (!(s.pdf > 0.0) || !std::isfinite(s.pdf) || is_black(s.li)) return std::nullopt;
-  return s;
+  return s.pdf > 0.0 && std::isfinite(s.pdf) && !is_black(s.li);
 }
 
 double LightSampler::Impl::pdf_area(const AreaData& a, const Vec3& p, const Vec3& side,
@@ -394,12 +394,17 @@ int LightSampler::light_count() const {
 std::optional<LightSample> LightSampler::sample(const Vec3& p, double u_pick, const Vec2& u,
                                                 const Vec3& side) const {
   const Impl& m = *impl_;
-  if (m.lights.empty()) return std::nullopt;
+  std::optional<LightSample> result;  // the one object returned (NRVO), filled in place
+  if (m.lights.empty()) return result;
   const int light = static_cast<int>(m.pick.sample_discrete(u_pick));
   const double pick = m.pick_pmf(light);
-  if (!(pick > 0.0)) return std::nullopt;
+  if (!(pick > 0.0)) return result;
   const Entry& entry = m.lights[light];
-  std::optional<LightSample> s;
+  LightSample& r = result.emplace();
+  const auto fail = [&result]() -> std::optional<LightSample>& {
+    result.reset();
+    return result;
+  };
   switch (entry.kind) {
     case Kind::kPoint: {
       // li = I f(d) spot(d), f(d) = 1/(a + b d + c d^2) (DESIGN.md section 2) and the OpenGL
@@ -408,8 +413,7 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, double u_pick, co
       const PointData& l = m.points[entry.index];
       const Vec3 d = l.position - p;
       const double distance = glm::length(d);
-      if (!(distance > 0.0)) return std::nullopt;
-      LightSample r;
+      if (!(distance > 0.0)) return fail();
       r.wi = d / distance;
       const Vec3& k = l.attenuation;
       const double attenuation = 1.0 / (k.x + k.y * distance + k.z * distance * distance);
@@ -419,50 +423,45 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, double u_pick, co
         spot = cos_axis >= l.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), l.exponent) : 0.0;
       }
       const double scale = attenuation * spot;
-      if (!(scale > 0.0) || !std::isfinite(scale)) return std::nullopt;
+      if (!(scale > 0.0) || !std::isfinite(scale)) return fail();
       r.li = scale * l.intensity;
       r.p_light = l.position;
       r.delta = true;
       r.pdf = 1.0;
-      s = r;
       break;
     }
     case Kind::kDirectional: {
       const DirectionalData& l = m.directionals[entry.index];
-      LightSample r;
       r.li = l.irradiance;
       r.wi = l.to_light;
       r.infinite = true;
       r.delta = true;
       r.pdf = 1.0;
-      s = r;
       break;
     }
     case Kind::kEnvironment: {
-      LightSample r;
       r.infinite = true;
       if (m.environment_map) {
         double pdf_uv = 0.0;
         r.wi = equirect_to_direction(m.environment_dist.sample_continuous(u, &pdf_uv));
-        if (!(pdf_uv > 0.0)) return std::nullopt;
+        if (!(pdf_uv > 0.0)) return fail();
         r.pdf = m.pdf_environment(r.wi);  // the same density pdf_environment() reports
       } else {
         r.wi = sample_uniform_sphere(u);
         r.pdf = 1.0 / (4.0 * kPi);
       }
       r.li = m.environment.radiance(r.wi);
-      if (!(r.pdf > 0.0) || !std::isfinite(r.pdf)) return std::nullopt;
-      s = r;
+      if (!(r.pdf > 0.0) || !std::isfinite(r.pdf)) return fail();
       break;
     }
     case Kind::kArea:
-      s = m.sample_area(m.areas[entry.index], p, side, u);
+      if (!m.sample_area(m.areas[entry.index], p, side, u, r)) return fail();
       break;
   }
-  if (!s || is_black(s->li)) return std::nullopt;
-  s->pdf *= pick;
-  s->light = light;
-  return s;
+  if (is_black(r.li)) return fail();
+  r.pdf *= pick;
+  r.light = light;
+  return result;
 }
 
 double LightSampler::pdf_shape(const Vec3& p, int shape, const Vec3& p_light, const Vec3& n_light,

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <sstream>
 
@@ -42,6 +43,8 @@ Rendered render(const std::string& json, const std::vector<std::string>& sets = 
 // |estimate - expected| within 5 standard errors, per channel. The standard error must be
 // positive unless the estimator is exact (then 1e-9 relative).
 void expect_within_5_se(const RegionEstimate& e, const Color& expected, const char* what) {
+  std::printf("%s: %.6f +- %.2g (expected %.6f, %d pixels)\n", what, e.mean.r, e.standard_error.r,
+              expected.r, e.pixels);
   for (int c = 0; c < 3; ++c) {
     const double bound = std::max(5.0 * e.standard_error[c], 1e-9 * std::abs(expected[c]));
     EXPECT_NEAR(e.mean[c], expected[c], bound)

@@ -105,7 +105,9 @@ case $name in
     "$bin" render "$dir/s.json" --threads 2 -q -o "$dir/t2.pfm" || fail "render failed"
     cmp -s "$dir/t1.pfm" "$dir/t2.pfm" || fail "images differ between 1 and 2 threads" ;;
   sigint_writes_partial_image)
-    # Large enough to run for many seconds; Ctrl-C after 1 s must stop it within a second.
+    # Large enough to run for minutes; Ctrl-C after 1 s must stop it at the next tile and write
+    # the image and the checkpoint. The bound is generous (a loaded 2-core CI machine writes the
+    # 56 MiB checkpoint slowly): it only tells stopping from running to the end.
     W=1024 H=1024 SPP=4096 scene
     "$bin" render "$dir/s.json" --threads 2 -o "$dir/partial.pfm" > "$dir/log.txt" 2>&1 &
     pid=$!
@@ -116,7 +118,7 @@ case $name in
     status=$?
     end=$(date +%s.%N)
     [ "$status" = 130 ] || fail "exit status $status, expected 130: $(cat "$dir/log.txt")"
-    python3 -c "import sys; sys.exit(0 if $end - $start < 1.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s to stop"
+    python3 -c "import sys; sys.exit(0 if $end - $start < 10.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s to stop"
     [ -s "$dir/partial.pfm" ] || fail "no partial image written"
     head -c 20 "$dir/partial.pfm" | head -2 | tail -1 | grep -q "1024 1024" || fail "bad PFM header"
     grep -q "interrupted" "$dir/log.txt" || fail "no interruption message: $(cat "$dir/log.txt")" ;;

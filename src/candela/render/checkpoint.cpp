@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -53,14 +52,13 @@ std::string render_fingerprint(const Scene& scene) {
 }
 
 void write_checkpoint(const std::string& path, const Scene& scene, int spp, const Film& film) {
-  std::ostringstream out(std::ios::binary);
-  out << kMagic << render_fingerprint(scene) << '\n' << spp << '\n';
-  film.save(out);
+  // Streamed straight to a temporary file (a 1024x1024 film is 56 MiB: no copies in memory),
+  // then renamed over `path`, so a reader never sees half a checkpoint.
   const std::string temp = fmt::format("{}.tmp{}", path, ::getpid());
   {
     std::ofstream file(temp, std::ios::binary | std::ios::trunc);
-    const std::string bytes = out.str();
-    file.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    file << kMagic << render_fingerprint(scene) << '\n' << spp << '\n';
+    film.save(file);
     if (!file.flush()) {
       std::remove(temp.c_str());
       throw InputError(fmt::format("cannot write checkpoint '{}'", path));

@@ -1,0 +1,5 @@
+list(APPEND CANDELA_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/parser.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/expression.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/compiler.cpp
+)

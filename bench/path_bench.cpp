@@ -87,3 +87,47 @@ BENCHMARK(BM_PathCornell)
 }  // namespace
 
 }  // namespace candela::bench
+
+namespace candela::bench {
+namespace {
+
+// The cost of light path expressions (docs/LPE.md): the Cornell box at 256x256, 16 spp, 2
+// threads, with no expression and with 4 layers ("L D E", "L D D+ E", "L .* S .* E", "L E"),
+// rendered alternately in each iteration so that both see the same machine load.
+void BM_PathLpeCost(benchmark::State& state) {
+  BenchScene& s = bench_scene(SceneId::kCornell);
+  Scene plain = s.scene;
+  plain.render.integrator = "path";
+  plain.camera.width = plain.camera.height = 256;
+  Scene with_lpe = plain;
+  with_lpe.render.lpe_layers = {{"direct", "L D E"},
+                                {"indirect", "L D D+ E"},
+                                {"specular", "L .* S .* E"},
+                                {"emitted", "L E"}};
+  const ThreadLimit limit(2);
+  double plain_s = 0.0, lpe_s = 0.0;
+  for (auto _ : state) {
+    RenderControl a;
+    a.spp = 16;
+    plain_s += render_scene(plain, a).render_s;
+    RenderControl b;
+    b.spp = 16;
+    lpe_s += render_scene(with_lpe, b).render_s;
+    state.SetIterationTime(lpe_s);
+  }
+  state.counters["plain_s"] = plain_s / static_cast<double>(state.iterations());
+  state.counters["lpe4_s"] = lpe_s / static_cast<double>(state.iterations());
+  state.counters["slowdown"] = lpe_s / plain_s - 1.0;
+  std::fputs(
+      fmt::format("candela_bench: path cornell 256x256 16 spp: no expressions {:.3f} s, 4 "
+                  "expressions {:.3f} s: {:+.1f} %\n",
+                  plain_s / static_cast<double>(state.iterations()),
+                  lpe_s / static_cast<double>(state.iterations()), 100.0 * (lpe_s / plain_s - 1.0))
+          .c_str(),
+      stdout);
+}
+
+BENCHMARK(BM_PathLpeCost)->UseManualTime()->Iterations(5)->Unit(benchmark::kSecond);
+
+}  // namespace
+}  // namespace candela::bench

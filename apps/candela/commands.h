@@ -16,6 +16,8 @@ struct RenderOptions {
   std::optional<int> spp;
   std::optional<double> time_s;
   std::string resume;
+  std::string paths;
+  std::vector<std::string> lpe;  // NAME=EXPR
   std::optional<int> max_depth;
   std::optional<unsigned long long> seed;
   std::vector<std::string> set;

@@ -12,6 +12,7 @@
 #include "candela/core/progress.h"
 #include "candela/film/image_format.h"
 #include "candela/film/image_io.h"
+#include "candela/lpe/lpe.h"
 #include "candela/render/checkpoint.h"
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
@@ -51,6 +52,11 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
       ->expected(2);
   cmd->add_option("--ray-tree-json", o.ray_tree_json,
                   "also write the ray tree of --ray-tree as JSON to this file");
+  cmd->add_option("--paths", o.paths,
+                  "render only the light paths matching this expression, written light to eye "
+                  "as in the seed chapter, e.g. \"L D? S* E\" (docs/LPE.md)");
+  cmd->add_option("--lpe", o.lpe,
+                  "NAME=EXPR: add an EXR layer NAME with the paths matching EXPR (repeatable)");
   cmd->add_option("--resume", o.resume,
                   "continue the render saved in this checkpoint (written as OUTPUT.ckpt when a "
                   "render is interrupted or runs out of time)");
@@ -71,6 +77,32 @@ int run_render(const RenderOptions& o) {
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
+  scene.render.paths = o.paths;
+  for (const std::string& assignment : o.lpe) {
+    const size_t eq = assignment.find('=');
+    const std::string name = assignment.substr(0, eq);
+    const bool valid_name =
+        eq != std::string::npos && !name.empty() &&
+        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") ==
+            std::string::npos;
+    if (!valid_name)
+      throw InputError(fmt::format(
+          "--lpe '{}': expected NAME=EXPRESSION with NAME made of letters, digits and _",
+          assignment));
+    for (const char* reserved : {"albedo", "normal", "depth", "samples", "variance"})
+      if (name == reserved)
+        throw InputError(
+            fmt::format("--lpe '{}': the layer name '{}' is taken by an AOV; choose "
+                        "another",
+                        assignment, name));
+    for (const auto& [other, expression] : scene.render.lpe_layers)
+      if (other == name)
+        throw InputError(fmt::format("--lpe '{}': layer '{}' is given twice", assignment, name));
+    scene.render.lpe_layers.emplace_back(name, assignment.substr(eq + 1));
+  }
+  // Parse every expression before any work, so a syntax error costs nothing.
+  if (!scene.render.paths.empty()) lpe::Expression::parse(scene.render.paths);
+  for (const auto& [name, expression] : scene.render.lpe_layers) lpe::Expression::parse(expression);
   const IntegratorInfo& info = resolve_integrator(scene);  // fail before any work
   if (!o.ray_tree_json.empty() && o.ray_tree.empty())
     throw InputError("--ray-tree-json needs --ray-tree X,Y");

@@ -18,6 +18,17 @@ void Film::enable_aovs() {
   if (aovs_.size() == 0) aovs_ = LargeBuffer<Aov>(pixels_.size());
 }
 
+void Film::enable_layers(std::vector<std::string> names) {
+  layer_names_ = std::move(names);
+  layers_ = LargeBuffer<Color>(layer_names_.empty() ? 0 : pixels_.size() * layer_names_.size());
+}
+
+Color Film::layer_pixel(int x, int y, size_t layer) const {
+  const uint32_t n = pixels_[index(x, y)].count;
+  return n ? layers_[index(x, y) * layer_names_.size() + layer] / static_cast<double>(n)
+           : Color(0.0);
+}
+
 Color Film::pixel(int x, int y) const {
   const Pixel& p = pixels_[index(x, y)];
   return p.count ? p.sum / static_cast<double>(p.count) : Color(0.0);
@@ -76,6 +87,11 @@ std::vector<ImageLayer> Film::aov_layers() const {
   ImageLayer& variance = layer("variance", {"R", "G", "B"});
   for (int y = 0; y < height_; ++y)
     for (int x = 0; x < width_; ++x) push3(variance, pixel_variance(x, y));
+  for (size_t l = 0; l < layer_names_.size(); ++l) {
+    ImageLayer& extra = layer(layer_names_[l].c_str(), {"R", "G", "B"});
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) push3(extra, layer_pixel(x, y, l));
+  }
   return layers;
 }
 
@@ -93,15 +109,17 @@ void read_raw(std::istream& in, T* data, size_t count) {
 }  // namespace
 
 void Film::save(std::ostream& out) const {
-  const int32_t header[3] = {width_, height_, has_aovs() ? 1 : 0};
-  write_raw(out, header, 3);
+  const int32_t header[4] = {width_, height_, has_aovs() ? 1 : 0,
+                             static_cast<int32_t>(layer_names_.size())};
+  write_raw(out, header, 4);
   write_raw(out, pixels_.begin(), pixels_.size());
   if (has_aovs()) write_raw(out, aovs_.begin(), aovs_.size());
+  if (!layer_names_.empty()) write_raw(out, layers_.begin(), layers_.size());
 }
 
 void Film::load(std::istream& in) {
-  int32_t header[3];
-  read_raw(in, header, 3);
+  int32_t header[4];
+  read_raw(in, header, 4);
   if (header[0] != width_ || header[1] != height_)
     throw std::runtime_error("film is " + std::to_string(header[0]) + "x" +
                              std::to_string(header[1]) + ", expected " + std::to_string(width_) +
@@ -111,6 +129,10 @@ void Film::load(std::istream& in) {
     enable_aovs();
     read_raw(in, aovs_.begin(), aovs_.size());
   }
+  if (header[3] != static_cast<int32_t>(layer_names_.size()))
+    throw std::runtime_error("film has " + std::to_string(header[3]) + " extra layers, expected " +
+                             std::to_string(layer_names_.size()));
+  if (header[3] > 0) read_raw(in, layers_.begin(), layers_.size());
 }
 
 }  // namespace candela

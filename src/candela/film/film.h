@@ -76,6 +76,16 @@ class Film {
     }
   }
 
+  // Extra RGB layers with the same sample counts as the beauty image (light path expression
+  // layers): add_layer_sample adds to layer i of pixel (x, y); call it before or after that
+  // pixel's add_sample for the same sample.
+  void enable_layers(std::vector<std::string> names);
+  const std::vector<std::string>& layer_names() const { return layer_names_; }
+  void add_layer_sample(int x, int y, size_t layer, const Color& c) {
+    layers_[index(x, y) * layer_names_.size() + layer] += c;
+  }
+  Color layer_pixel(int x, int y, size_t layer) const;
+
   uint32_t sample_count(int x, int y) const { return pixels_[index(x, y)].count; }
   // Mean of the samples so far; black for a pixel with none (an interrupted render).
   Color pixel(int x, int y) const;
@@ -86,8 +96,9 @@ class Film {
 
   Image resolve() const;
   // The AOV layers for an EXR file: "albedo" (R,G,B), "normal" (X,Y,Z), "depth" (Z; +inf where
-  // no sample hit), "samples" (Y: sample count), "variance" (R,G,B: pixel_variance). Albedo and
-  // normal only if enable_aovs() was called.
+  // no sample hit), "samples" (Y: sample count), "variance" (R,G,B: pixel_variance), then each
+  // enabled extra layer (R,G,B: its pixel means). Albedo and normal only if enable_aovs() was
+  // called.
   std::vector<ImageLayer> aov_layers() const;
 
   // Exact binary state (every sum bit for bit), for checkpoints (render/checkpoint.h).
@@ -112,6 +123,8 @@ class Film {
   int height_;
   LargeBuffer<Pixel> pixels_;
   LargeBuffer<Aov> aovs_;
+  std::vector<std::string> layer_names_;
+  LargeBuffer<Color> layers_;  // pixel-major: layers_[pixel * layer count + layer]
 };
 
 }  // namespace candela

@@ -48,6 +48,7 @@ struct IntegratorInfo {
   std::vector<SettingSpec> settings;
   std::function<std::unique_ptr<Integrator>()> create;
   bool has_ray_tree = false;  // explain_pixel() gives the ray tree (--ray-tree)
+  bool supports_lpe = false;  // honours render.paths and render.lpe_layers (docs/LPE.md)
 };
 
 const std::vector<IntegratorInfo>& integrator_registry();

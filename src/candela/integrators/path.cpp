@@ -1,5 +1,8 @@
 #include "candela/integrators/path.h"
 
+#include <algorithm>
+#include <array>
+#include <bit>
 #include <cmath>
 #include <limits>
 
@@ -45,7 +48,90 @@ Color segment_transmittance(const Material& m, const Hit& hit, double length) {
   return glm::exp(-d->absorption * length);
 }
 
+// f split by lobe; a BSDF with one kind of non-delta lobe needs no second evaluation.
+BsdfLobes lobes_of(const Bsdf& bsdf, const Vec3& wo, const Vec3& wi, const Color& f) {
+  if (!(bsdf.flags() & kBsdfGlossy)) return {f, Color(0.0)};
+  if (!(bsdf.flags() & kBsdfDiffuse)) return {Color(0.0), f};
+  return bsdf.eval_lobes(wo, wi);
+}
+
 }  // namespace
+
+// The light path expression bookkeeping of one path (docs/LPE.md): the path's throughput split
+// by the automaton state its events lead to. A vertex with a diffuse and a glossy lobe splits
+// each part in two (f = f_D + f_G, both weighted by the same f/pdf sample), so that every
+// expression's layer is an unbiased estimate of exactly its paths and disjoint expressions sum
+// to the image. Parts in the same state are merged; parts in the dead state are dropped.
+class PathIntegrator::Labels {
+ public:
+  using State = lpe::Automaton::State;
+  Labels(const lpe::Automaton& automaton, Color* out) : a_(automaton), out_(out) {
+    parts_.clear();
+    const State s = a_.step(a_.start(), lpe::Event::kEye);
+    if (s != lpe::Automaton::kDead) parts_.push_back({s, Color(1.0)});
+  }
+  bool empty() const { return parts_.empty(); }
+  // Light reached right after the events so far, times `factor`.
+  void light(const Color& factor) {
+    for (const Part& p : parts_) add(a_.step(p.state, lpe::Event::kLight), p.beta * factor);
+  }
+  // Light reached through this vertex's lobes (next-event estimation): lobe f times `factor`.
+  void light_through(const BsdfLobes& lobes, const Color& factor) {
+    for (const Part& p : parts_) {
+      if (!is_black(lobes.diffuse))
+        add(a_.step(a_.step(p.state, lpe::Event::kDiffuse), lpe::Event::kLight),
+            p.beta * lobes.diffuse * factor);
+      if (!is_black(lobes.glossy))
+        add(a_.step(a_.step(p.state, lpe::Event::kGlossy), lpe::Event::kLight),
+            p.beta * lobes.glossy * factor);
+    }
+  }
+  // A delta bounce of weight f |cos| / pdf.
+  void specular(const Color& weight) {
+    next_.clear();
+    for (const Part& p : parts_) push(a_.step(p.state, lpe::Event::kSpecular), p.beta * weight);
+    parts_.swap(next_);
+  }
+  // A non-delta bounce: the lobes of f at the sampled direction, times |cos| / pdf.
+  void scatter(const BsdfLobes& lobes, double cos_over_pdf) {
+    next_.clear();
+    for (const Part& p : parts_) {
+      if (!is_black(lobes.diffuse))
+        push(a_.step(p.state, lpe::Event::kDiffuse), p.beta * lobes.diffuse * cos_over_pdf);
+      if (!is_black(lobes.glossy))
+        push(a_.step(p.state, lpe::Event::kGlossy), p.beta * lobes.glossy * cos_over_pdf);
+    }
+    parts_.swap(next_);
+  }
+  void scale(const Color& s) {
+    for (Part& p : parts_) p.beta *= s;
+  }
+
+ private:
+  struct Part {
+    State state;
+    Color beta;
+  };
+  void add(State s, const Color& c) {
+    for (uint64_t m = a_.accepting(s); m != 0; m &= m - 1) out_[std::countr_zero(m)] += c;
+  }
+  void push(State s, const Color& beta) {
+    if (s == lpe::Automaton::kDead) return;
+    for (Part& p : next_)
+      if (p.state == s) {
+        p.beta += beta;
+        return;
+      }
+    next_.push_back({s, beta});
+  }
+  const lpe::Automaton& a_;
+  Color* out_;
+  // Reused by each thread's paths, so that labelled paths allocate nothing once warm.
+  static thread_local std::vector<Part> parts_, next_;
+};
+
+thread_local std::vector<PathIntegrator::Labels::Part> PathIntegrator::Labels::parts_;
+thread_local std::vector<PathIntegrator::Labels::Part> PathIntegrator::Labels::next_;
 
 void PathIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
@@ -60,6 +146,21 @@ void PathIntegrator::prepare(const Scene& scene) {
               : strategy == "bsdf" ? Strategy::kBsdf
                                    : Strategy::kMis;
   aovs_ = setting_bool(scene, "path", "aovs");
+  // Light path expressions: one automaton for every --lpe layer, then --paths (the last bit).
+  std::vector<lpe::Expression> expressions;
+  for (const auto& [name, text] : scene.render.lpe_layers)
+    expressions.push_back(lpe::Expression::parse(text));
+  layer_count_ = expressions.size();
+  filter_paths_ = !scene.render.paths.empty();
+  if (filter_paths_) expressions.push_back(lpe::Expression::parse(scene.render.paths));
+  // One expression with G makes glossy its own event for all of them (docs/LPE.md).
+  if (std::any_of(expressions.begin(), expressions.end(),
+                  [](const lpe::Expression& e) { return e.uses_glossy(); }))
+    for (lpe::Expression& e : expressions) e.distinguish_glossy();
+  automaton_.reset();
+  if (!expressions.empty())
+    automaton_ =
+        std::make_unique<lpe::Automaton>(expressions, lpe::Automaton::Direction::kEyeToLight);
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("path: the OpenGL ambient term is ignored (interreflection is computed instead)");
   if (lights_->empty()) log_warning("path: the scene has no lights; the image will be black");
@@ -74,9 +175,11 @@ void PathIntegrator::prepare(const Scene& scene) {
     }
 }
 
-Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays,
-                               AovSample* aov) const {
+Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays, AovSample* aov,
+                               Color* lpe_out) const {
   const Scene& scene = *scene_;
+  std::optional<Labels> labels;
+  if (automaton_ && lpe_out) labels.emplace(*automaton_, lpe_out);
   Color L(0.0), beta(1.0);
   Ray ray = camera_ray;
   Vec3 prev_p = ray.origin;       // the previous vertex
@@ -97,22 +200,27 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
         const Color le = lights_->environment_radiance(ray.direction);
         if (prev_delta) {
           L += beta * le;
+          if (labels) labels->light(le);
         } else if (use_bsdf_emission) {
           const double w =
               use_light ? power_heuristic(prev_pdf, lights_->pdf_environment(ray.direction)) : 1.0;
           L += beta * le * w;
+          if (labels) labels->light(le * w);
         }
       }
       break;
     }
     const Material& material = scene.materials[hit->material];
     const Vec3 wo = -ray.direction;
-    beta *= segment_transmittance(material, *hit, glm::length(hit->p - prev_p));
+    const Color transmittance = segment_transmittance(material, *hit, glm::length(hit->p - prev_p));
+    beta *= transmittance;
+    if (labels) labels->scale(transmittance);
 
     const Color le = emitted_radiance(material, hit->n_geo, wo);
     if (!is_black(le)) {
       if (prev_delta) {
         L += beta * le;
+        if (labels) labels->light(le);
       } else if (use_bsdf_emission) {
         double w = 1.0;
         if (use_light) {
@@ -128,6 +236,7 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
               pdf_bsdf, lights_->pdf_shape(prev_p, hit->shape, hit->p, hit->n_geo, prev_side));
         }
         L += beta * le * w;
+        if (labels) labels->light(le * w);
       }
     }
 
@@ -139,6 +248,7 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
       aov->albedo = bsdf.albedo(wo, 16);
     }
     if (depth >= max_depth_ || bsdf.is_black()) break;
+    if (labels && labels->empty() && filter_paths_) break;  // nothing left that could count
 
     // Next-event estimation: one light, picked by power (pbrt 4e section 13.4 SampleLd).
     // `side`: the geometric normal on the side the ray arrived on, where shadow rays leave, so
@@ -150,7 +260,9 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     if (!bsdf.is_delta_only() && (use_light || strategy_ == Strategy::kBsdf)) {
       if (const auto ls = lights_->sample(hit->p, u_pick, u_light, side);
           ls && ls->pdf > 0.0 && !is_black(ls->li) && (use_light || ls->delta)) {
-        const Color f = bsdf.eval(wo, ls->wi) * std::abs(glm::dot(ls->wi, n));
+        const double cos_i = std::abs(glm::dot(ls->wi, n));
+        const Color f_bsdf = bsdf.eval(wo, ls->wi);
+        const Color f = f_bsdf * cos_i;
         if (!is_black(f)) {
           const Ray shadow = ls->infinite ? spawn_ray(hit->p, hit->n_geo, ls->wi)
                                           : shadow_ray_to(hit->p, hit->n_geo, ls->p_light);
@@ -160,6 +272,9 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
                                  ? 1.0
                                  : power_heuristic(ls->pdf, bsdf.pdf(wo, ls->wi));
             L += beta * f * ls->li * (w / ls->pdf);
+            if (labels)
+              labels->light_through(lobes_of(bsdf, wo, ls->wi, f_bsdf),
+                                    ls->li * (cos_i * w / ls->pdf));
           }
         }
       }
@@ -170,7 +285,14 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     const Vec2 u_dir(rng.next_float01(), rng.next_float01());
     const std::optional<BsdfSample> bs = bsdf.sample(wo, u_lobe, u_dir);
     if (!bs || bs->pdf <= 0.0 || is_black(bs->f)) break;
-    beta *= bs->f * (std::abs(glm::dot(bs->wi, n)) / bs->pdf);
+    const double cos_over_pdf = std::abs(glm::dot(bs->wi, n)) / bs->pdf;
+    beta *= bs->f * cos_over_pdf;
+    if (labels) {
+      if (bs->is_delta())
+        labels->specular(bs->f * cos_over_pdf);
+      else
+        labels->scatter(lobes_of(bsdf, wo, bs->wi, bs->f), cos_over_pdf);
+    }
     if (bs->is_transmission()) eta_scale *= bs->eta * bs->eta;
     prev_delta = bs->is_delta();
     prev_pdf = bs->pdf;
@@ -187,6 +309,7 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
       const double q = std::max(0.0, 1.0 - m);
       if (rng.next_float01() < q) break;
       beta /= 1.0 - q;
+      if (labels) labels->scale(Color(1.0 / (1.0 - q)));
     }
     if (is_black(beta)) break;
   }
@@ -210,12 +333,23 @@ void PathIntegrator::render(Film& film, RenderControl& control) {
         const Vec2 lens(rng.next_float01(), rng.next_float01());
         const Ray ray = camera_->generate_ray(x + u.x, y + u.y, lens);
         AovSample aov;
-        Color L = radiance(ray, rng, &rays, aovs_ ? &aov : nullptr);
-        if (!is_finite(L) || L.r < 0.0 || L.g < 0.0 || L.b < 0.0) {
+        std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
+        if (automaton_) lpe_out.fill(Color(0.0));
+        Color L = radiance(ray, rng, &rays, aovs_ ? &aov : nullptr,
+                           automaton_ ? lpe_out.data() : nullptr);
+        if (filter_paths_) L = lpe_out[layer_count_];  // --paths: only the matching paths
+        const auto valid = [](const Color& c) {
+          return is_finite(c) && c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0;
+        };
+        bool ok = valid(L);
+        for (size_t i = 0; i < layer_count_; ++i) ok = ok && valid(lpe_out[i]);
+        if (!ok) {
           ++bad;  // never written into the image: counted and replaced by black
           L = Color(0.0);
+          lpe_out.fill(Color(0.0));
         }
         film.add_sample(x, y, L);
+        for (size_t i = 0; i < layer_count_; ++i) film.add_layer_sample(x, y, i, lpe_out[i]);
         if (aovs_) film.add_aov(x, y, aov);
       }
     control.rays_traced += rays;

@@ -19,6 +19,7 @@
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
 #include "candela/lights/light_sampler.h"
+#include "candela/lpe/lpe.h"
 
 namespace candela {
 
@@ -35,7 +36,11 @@ class PathIntegrator : public Integrator {
   int default_spp() const override { return 64; }
 
   // Radiance arriving along `ray` (a camera ray), with the first hit's AOV sample in *aov.
-  Color radiance(const Ray& ray, Pcg32& rng, uint64_t* rays, AovSample* aov) const;
+  // With light path expressions (render.lpe_layers, render.paths) and lpe_out non-null,
+  // lpe_out[i] receives the part of that radiance whose path matches expression i (the layers
+  // in order, then --paths).
+  Color radiance(const Ray& ray, Pcg32& rng, uint64_t* rays, AovSample* aov,
+                 Color* lpe_out = nullptr) const;
   // Non-finite radiance samples replaced by black in the last render().
   uint64_t invalid_samples() const { return invalid_samples_; }
 
@@ -49,6 +54,10 @@ class PathIntegrator : public Integrator {
   Strategy strategy_ = Strategy::kMis;
   bool aovs_ = true;
   uint64_t invalid_samples_ = 0;
+  class Labels;
+  std::unique_ptr<lpe::Automaton> automaton_;  // null without light path expressions
+  size_t layer_count_ = 0;
+  bool filter_paths_ = false;
 };
 
 }  // namespace candela

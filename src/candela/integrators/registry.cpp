@@ -21,7 +21,7 @@ const std::vector<IntegratorInfo>& integrator_registry() {
       {"path",
        "Monte Carlo path tracing of the rendering equation: next-event estimation with MIS, "
        "Russian roulette (seed chapter 6.2, 6.4.1)",
-       path_settings_schema(), [] { return std::make_unique<PathIntegrator>(); }},
+       path_settings_schema(), [] { return std::make_unique<PathIntegrator>(); }, false, true},
   };
   return registry;
 }

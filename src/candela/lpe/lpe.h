@@ -81,6 +81,10 @@ class Expression {
   // True if the letter G appears in the expression (in a class or on its own). Otherwise every
   // glossy event is matched as if it were S.
   bool uses_glossy() const { return uses_glossy_; }
+  // Makes G its own event in this expression even though the letter is not written: a render
+  // with several expressions calls it on all of them when any one uses G, so that, e.g.,
+  // "L .* G E" and "L .* S E" stay disjoint (docs/LPE.md).
+  void distinguish_glossy() { uses_glossy_ = true; }
   // The events an atom matches once the G-as-S rule is applied: for an expression without G,
   // G matches exactly where S does.
   EventMask effective_events(const Node& atom) const;

@@ -180,23 +180,24 @@ double Bsdf::specular_probability(const Vec3& wo) const {
   return ws + wd > 0.0 ? ws / (ws + wd) : 1.0;
 }
 
-Color Bsdf::eval_local(const Vec3& wo, const Vec3& wi) const {
-  if (wi.z <= 0.0) return Color(0.0);
+BsdfLobes Bsdf::eval_local(const Vec3& wo, const Vec3& wi) const {
+  if (wi.z <= 0.0) return {};
   switch (model_) {
     case Model::kLambert:  // rho / pi (pbrt 4e section 9.2)
-      return diffuse_ * kInvPi;
+      return {diffuse_ * kInvPi, Color(0.0)};
     case Model::kPhong: {
       // Modified Phong, energy-normalised (Lafortune & Willems 1994; FORMULAS.md
       // section 6): k_d / pi + k_s (n + 2) / (2 pi) cos^n(alpha), alpha the angle between wi
       // and the mirror direction of wo. cos(alpha) = wi . mirror(wo) is symmetric in wo, wi.
       const double cos_alpha = glm::dot(wi, mirror_local(wo));
       const double lobe = (exponent_ + 2.0) / (2.0 * kPi) * phong_lobe(cos_alpha, exponent_);
-      return diffuse_ * kInvPi + specular_ * lobe;
+      return {diffuse_ * kInvPi, specular_ * lobe};
     }
     case Model::kRoughConductor: {
       // Microfacet conductor (pbrt 4e section 9.6.5): D G2 F_conductor(wo.h) / (4 cos cos).
       const Vec3 h = glm::normalize(wo + wi);
-      return ggx_reflection_f(wo, wi, alpha_) * fresnel_conductor(glm::dot(wo, h), specular_, k_);
+      return {Color(0.0),
+              ggx_reflection_f(wo, wi, alpha_) * fresnel_conductor(glm::dot(wo, h), specular_, k_)};
     }
     case Model::kRough: {
       // Specular: Khronos glTF 2.0 Appendix B, F D G2 / (4 |N.L| |N.V|) with Schlick
@@ -215,10 +216,10 @@ Color Bsdf::eval_local(const Vec3& wo, const Vec3& wi) const {
       };
       const Color diffuse = (28.0 / (23.0 * kPi)) * (1.0 - metallic_) * diffuse_ *
                             (Color(1.0) - f0) * (fifth(wi.z) * fifth(wo.z));
-      return diffuse + f * ggx_reflection_f(wo, wi, alpha_);
+      return {diffuse, f * ggx_reflection_f(wo, wi, alpha_)};
     }
     default:  // black or delta only
-      return Color(0.0);
+      return {};
   }
 }
 
@@ -250,6 +251,16 @@ Color Bsdf::eval(const Vec3& wo, const Vec3& wi) const {
   Vec3 lo = frame_.to_local(wo), li = frame_.to_local(wi);
   if (lo.z == 0.0) return Color(0.0);
   if (lo.z < 0.0) {  // two-sided reflection: shade with -n (DESIGN.md section 2)
+    lo.z = -lo.z;
+    li.z = -li.z;
+  }
+  return eval_local(lo, li).sum();
+}
+
+BsdfLobes Bsdf::eval_lobes(const Vec3& wo, const Vec3& wi) const {
+  Vec3 lo = frame_.to_local(wo), li = frame_.to_local(wi);
+  if (lo.z == 0.0) return {};
+  if (lo.z < 0.0) {
     lo.z = -lo.z;
     li.z = -li.z;
   }

@@ -81,6 +81,14 @@ struct Frame {
   Vec3 to_world(const Vec3& w) const { return w.x * s + w.y * t + w.z * n; }
 };
 
+// f split into its diffuse and glossy lobes (their sum is eval()), for light path expressions,
+// which tell D from G events (lpe/lpe.h).
+struct BsdfLobes {
+  Color diffuse{0.0};
+  Color glossy{0.0};
+  Color sum() const { return diffuse + glossy; }
+};
+
 class Bsdf {
  public:
   // The BSDF of `material` at a hit: colour parameters are evaluated at `uv` against the scene's
@@ -91,6 +99,8 @@ class Bsdf {
 
   // f(wo, wi) of the non-delta lobes; 0 for delta-only BSDFs.
   Color eval(const Vec3& wo, const Vec3& wi) const;
+  // The same, per lobe: eval() == eval_lobes().sum() exactly.
+  BsdfLobes eval_lobes(const Vec3& wo, const Vec3& wi) const;
   // Solid-angle pdf with which sample() returns wi for a non-delta lobe (0 for delta-only).
   double pdf(const Vec3& wo, const Vec3& wi) const;
   // u_lobe picks a lobe, u the direction within it; nullopt if no direction (black, below the
@@ -118,7 +128,7 @@ class Bsdf {
     kRoughConductor,   // specular_ = eta, k_, alpha_
     kRough,            // diffuse_ = base, metallic_, alpha_
   };
-  Color eval_local(const Vec3& wo, const Vec3& wi) const;  // wo.z > 0 (already flipped)
+  BsdfLobes eval_local(const Vec3& wo, const Vec3& wi) const;  // wo.z > 0 (already flipped)
   double pdf_local(const Vec3& wo, const Vec3& wi) const;
   double specular_probability(const Vec3& wo) const;  // phong, rough: P(glossy lobe | wo)
 

@@ -44,6 +44,9 @@ std::string render_fingerprint(const Scene& scene) {
                                 [](double d) { return fmt::format("{}", d); },
                                 [](const std::string& s) { return s; }},
                      value));
+  if (!scene.render.paths.empty()) settings += fmt::format(" paths='{}'", scene.render.paths);
+  for (const auto& [name, expression] : scene.render.lpe_layers)
+    settings += fmt::format(" lpe.{}='{}'", name, expression);
   return fmt::format("integrator={} seed={} max_depth={} resolution={}x{} scene={:016x}{}",
                      scene.render.integrator, scene.render.seed,
                      scene.render.max_depth ? std::to_string(*scene.render.max_depth) : "default",

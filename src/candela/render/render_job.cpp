@@ -1,6 +1,7 @@
 #include "candela/render/render_job.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
@@ -25,7 +26,21 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
   result.integrator = info->name;
   std::unique_ptr<Integrator> integrator = info->create();
   if (!control.time_budget_s) control.time_budget_s = scene.render.time_budget_s;
+  if ((!scene.render.paths.empty() || !scene.render.lpe_layers.empty()) && !info->supports_lpe) {
+    std::vector<std::string> names;
+    for (const IntegratorInfo& i : integrator_registry())
+      if (i.supports_lpe) names.push_back(i.name);
+    throw InputError(fmt::format(
+        "integrator '{}' does not support light path expressions (--paths, --lpe); supported by: "
+        "{}",
+        info->name, fmt::join(names, ", ")));
+  }
   result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height);
+  if (!scene.render.lpe_layers.empty()) {
+    std::vector<std::string> names;
+    for (const auto& [name, expression] : scene.render.lpe_layers) names.push_back(name);
+    result.film->enable_layers(std::move(names));
+  }
   if (!resume_checkpoint.empty()) {
     const CheckpointInfo info = read_checkpoint(resume_checkpoint, scene, *result.film);
     if (control.spp <= 0) control.spp = info.spp;

@@ -53,6 +53,11 @@ struct RenderSettings {
   std::optional<int> max_depth;
   uint64_t seed = 0;
   std::map<std::string, IntegratorSettings> per_integrator;
+  // Light path expressions (docs/LPE.md), given on the command line: `paths` keeps only the
+  // contributions of matching paths in the image; each lpe_layers entry (name, expression) adds
+  // an EXR layer of its own.
+  std::string paths;
+  std::vector<std::pair<std::string, std::string>> lpe_layers;
 };
 
 // ---------------------------------------------------------------------------------------------

@@ -31,6 +31,19 @@ struct RenderOptions {
 void add_render_command(CLI::App& app, RenderOptions& options);
 int run_render(const RenderOptions& options);
 
+struct CompareOptions {
+  std::string scene;
+  std::vector<std::string> integrators;
+  std::optional<int> spp;
+  std::optional<double> time_s;
+  std::vector<std::string> set;
+  int threads = 0;
+  std::string output_dir;
+};
+void add_compare_command(CLI::App& app, CompareOptions& options);
+// Exit status 0 if every pair agrees, 2 if some pair differs.
+int run_compare(const CompareOptions& options);
+
 struct InfoOptions {
   std::string scene;
 };

@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   candela::cli::InfoOptions info;
   candela::cli::add_render_command(app, render);
   candela::cli::add_info_command(app, info);
+  candela::cli::CompareOptions compare;
+  candela::cli::add_compare_command(app, compare);
   bool names_only = false;
   CLI::App* list = app.add_subcommand("integrators", "list the integrators of this build");
   list->add_flag("--names", names_only, "names only, one per line");
@@ -29,6 +31,7 @@ int main(int argc, char** argv) {
   try {
     if (app.got_subcommand("render")) return candela::cli::run_render(render);
     if (app.got_subcommand("info")) return candela::cli::run_info(info);
+    if (app.got_subcommand("compare")) return candela::cli::run_compare(compare);
     if (app.got_subcommand("integrators")) {
       for (const auto& i : candela::integrator_registry())
         std::printf("%s\n", names_only ? i.name.c_str()

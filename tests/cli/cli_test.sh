@@ -152,6 +152,17 @@ case $name in
     expect_error 1 "is not a candela checkpoint" -- render "$dir/s.json" -o "$dir/o.exr" --resume "$dir/junk.ckpt"
     "$bin" render "$dir/s.json" -q --time 0.2 -o "$dir/o.exr" || fail "render failed"
     expect_error 1 "different render" "seed=5" -- render "$dir/s.json" -o "$dir/o.exr" --seed 5 --resume "$dir/o.exr.ckpt" ;;
+  compare_reports_and_exits)
+    # Two path renders agree (exit 0, AGREE, a difference image); path against local differs
+    # (exit 2); an unknown integrator is an error before any work (exit 1).
+    INTEGRATOR=path W=32 H=24 SPP=8 MATERIAL=grey scene
+    "$bin" compare "$dir/s.json" -i path,path --spp 8 -o "$dir/cmp" > "$dir/out.txt" 2>&1 || fail "status $?: $(cat "$dir/out.txt")"
+    grep -q "AGREE" "$dir/out.txt" || fail "no AGREE: $(cat "$dir/out.txt")"
+    [ -s "$dir/cmp/diff_path_1_vs_path_2.png" ] || fail "no difference image: $(ls "$dir/cmp")"
+    "$bin" compare "$dir/s.json" -i path,local --spp 8 -o "$dir/cmp" > "$dir/out.txt" 2>&1
+    [ "$?" = 2 ] || fail "path vs local: expected exit 2: $(cat "$dir/out.txt")"
+    grep -q "DIFFER" "$dir/out.txt" || fail "no DIFFER: $(cat "$dir/out.txt")"
+    expect_error 1 "unknown integrator 'pth'" -- compare "$dir/s.json" -i path,pth -o "$dir/cmp" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

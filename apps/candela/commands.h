@@ -16,6 +16,7 @@ struct RenderOptions {
   std::optional<int> spp;
   std::optional<double> time_s;
   std::string resume;
+  std::string radiosity_export;
   std::string paths;
   std::vector<std::string> lpe;  // NAME=EXPR
   std::optional<int> max_depth;

@@ -57,6 +57,8 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
                   "as in the seed chapter, e.g. \"L D? S* E\" (docs/LPE.md)");
   cmd->add_option("--lpe", o.lpe,
                   "NAME=EXPR: add an EXR layer NAME with the paths matching EXPR (repeatable)");
+  cmd->add_option("--radiosity-export", o.radiosity_export,
+                  "radiosity: also write the patches with their radiosity as vertex colours (PLY)");
   cmd->add_option("--resume", o.resume,
                   "continue the render saved in this checkpoint (written as OUTPUT.ckpt when a "
                   "render is interrupted or runs out of time)");
@@ -77,6 +79,8 @@ int run_render(const RenderOptions& o) {
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
+  if (!o.radiosity_export.empty())
+    apply_setting_override(scene, "radiosity.export=" + o.radiosity_export);
   scene.render.paths = o.paths;
   for (const std::string& assignment : o.lpe) {
     const size_t eq = assignment.find('=');

@@ -4,6 +4,7 @@
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local.h"
 #include "candela/integrators/path.h"
+#include "candela/integrators/radiosity.h"
 #include "candela/integrators/whitted.h"
 
 namespace candela {
@@ -22,6 +23,11 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "Monte Carlo path tracing of the rendering equation: next-event estimation with MIS, "
        "Russian roulette (seed chapter 6.2, 6.4.1)",
        path_settings_schema(), [] { return std::make_unique<PathIntegrator>(); }, false, true},
+      {"radiosity",
+       "Radiosity: patches, form factors (hemicube, ray cast, analytic), Jacobi / Gauss-Seidel / "
+       "shooting or hierarchical solve, flat / smooth / final-gather display (seed chapter "
+       "6.5.3)",
+       radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }},
   };
   return registry;
 }

@@ -7,4 +7,5 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ray_tree.cpp
   ${CMAKE_CURRENT_LIST_DIR}/whitted.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/radiosity.cpp
 )

@@ -1,0 +1,249 @@
+#include "candela/integrators/radiosity.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+
+#include "candela/core/error.h"
+#include "candela/core/log.h"
+#include "candela/core/rng.h"
+#include "candela/core/sampling.h"
+#include "candela/radiosity/full_matrix.h"
+#include "candela/radiosity/hierarchical.h"
+#include "candela/radiosity/ply_export.h"
+#include "candela/render/render_loop.h"
+
+namespace candela {
+
+namespace {
+
+// `method: auto` uses the full matrix up to this many patches (36 MB of form factors).
+constexpr int kAutoFullMaxPatches = 3000;
+// The full matrix is refused beyond this (4 N^2 bytes; 12 GiB is about 56 000 patches).
+constexpr double kFullMatrixMaxBytes = 12.0 * (1ull << 30);
+
+double seconds_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+}
+
+}  // namespace
+
+std::vector<SettingSpec> radiosity_settings_schema() {
+  return {
+      choice_setting("method", "auto", {"auto", "full", "hierarchical"},
+                     "full: the N x N form-factor matrix (4 N^2 bytes); hierarchical: Hanrahan, "
+                     "Salzman & Aupperle 1991 links; auto: full up to 3000 patches"),
+      choice_setting("form_factors", "auto", {"auto", "hemicube", "raycast", "analytic"},
+                     "hemicube (Cohen & Greenberg 1985), raycast (Wallace et al. 1989, with "
+                     "occlusion) or analytic (point-to-polygon, no occlusion); auto: hemicube "
+                     "for full, raycast for hierarchical"),
+      choice_setting("solver", "gauss_seidel", {"gauss_seidel", "jacobi", "shooting"},
+                     "full: Gauss-Seidel, Jacobi or progressive shooting (Cohen et al. 1988); "
+                     "hierarchical: jacobi or gauss_seidel gather/push-pull sweeps"),
+      number_setting("patches", 2000, 1, 1e8,
+                     "about this many patches in total (when patch_area is 0)", true),
+      number_setting("patch_area", 0, 0, kInfinity,
+                     "largest patch area in scene units^2 (0: from `patches`)"),
+      number_setting("hemicube_res", 64, 4, 4096,
+                     "hemicube top face N x N cells, sides N x N/2 (N rounded up to even)", true),
+      number_setting("hemicube_points", 1, 1, 32,
+                     "hemicubes per patch: 1 at its centre, n: an n x n Gauss rule over it", true),
+      number_setting("raycast_samples", 1, 1, 32,
+                     "raycast: n x n points on the source patch and n x n strata of the "
+                     "receiving one",
+                     true),
+      number_setting("quadrature_order", 4, 1, 64,
+                     "analytic: an n x n Gauss rule over the source patch", true),
+      number_setting("visibility_rays", 4, 0, 1024,
+                     "hierarchical: rays per link for its visibility fraction", true),
+      number_setting("bf_epsilon", 0.02, 1e-9, 1e3,
+                     "hierarchical: refine a link while rho B F exceeds this times the mean "
+                     "radiosity (emitted power / area)"),
+      number_setting("tolerance", 1e-4, 1e-12, 1,
+                     "stop when the relative residual max|E + rho F B - B| / max B is below"),
+      number_setting("max_iterations", 1000, 1, 1e7,
+                     "sweeps (shooting: times the patch count in shots)", true),
+      number_setting("direct_samples", 4, 1, 4096,
+                     "points per patch for point, spot, directional and environment light", true),
+      choice_setting("display", "smooth", {"flat", "smooth", "final_gather"},
+                     "flat: one shade per patch; smooth: interpolated from vertices; "
+                     "final_gather: one bounce from the solution (giving `final_gather` alone "
+                     "selects it)"),
+      number_setting("final_gather", 32, 1, 65536, "final gather rays per pixel sample", true),
+      choice_setting("export", "", {},
+                     "write the patches with their radiosity as a PLY file (vertex colours)"),
+  };
+}
+
+RadiosityIntegrator::RadiosityIntegrator() = default;
+RadiosityIntegrator::~RadiosityIntegrator() = default;
+
+void RadiosityIntegrator::prepare(const Scene& scene) {
+  scene_ = &scene;
+  stats_ = RadiosityStats{};
+  const auto num = [&](const char* key) { return setting_number(scene, "radiosity", key); };
+  const auto str = [&](const char* key) { return setting_string(scene, "radiosity", key); };
+  const auto inum = [&](const char* key) { return static_cast<int>(num(key)); };
+  const uint64_t seed = scene.render.seed;
+  if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
+    log_info("radiosity: the OpenGL ambient term is ignored (interreflection is computed instead)");
+
+  auto t = std::chrono::steady_clock::now();
+  MeshingOptions mo;
+  mo.patch_area = num("patch_area");
+  mo.patches = inum("patches");
+  mesh_ = std::make_unique<PatchMesh>(scene, mo);
+  accel_ = std::make_unique<Accel>(mesh_->patch_scene());
+  camera_ = std::make_unique<Camera>(scene.camera);
+  const int n = mesh_->leaf_count();
+  stats_.patches = n;
+  stats_.elements = static_cast<int>(mesh_->elements().size());
+  stats_.mesh_s = seconds_since(t);
+  log_info("radiosity: {} patches ({} elements, {} surfaces), target patch area {:.4g}", n,
+           stats_.elements, mesh_->surfaces().size(), mesh_->target_patch_area());
+
+  t = std::chrono::steady_clock::now();
+  lights_ = std::make_unique<DirectLights>(scene);
+  emitters_ = std::make_unique<EmitterSampler>(*mesh_);
+  const std::vector<Color> direct =
+      leaf_direct_irradiance(*mesh_, *accel_, *lights_, inum("direct_samples"), seed, &stats_.rays);
+  stats_.direct_s = seconds_since(t);
+  if (lights_->empty() && emitters_->empty())
+    log_warning("radiosity: the scene has no lights; the image will be black");
+
+  std::string method = str("method");
+  if (method == "auto") method = n <= kAutoFullMaxPatches ? "full" : "hierarchical";
+  std::string ff = str("form_factors");
+  if (ff == "auto") ff = method == "full" ? "hemicube" : "raycast";
+  const std::string solver = str("solver");
+  stats_.method = method;
+  const double tolerance = num("tolerance");
+  const int max_iterations = inum("max_iterations");
+
+  std::vector<Color> rho(static_cast<size_t>(n)), emission(static_cast<size_t>(n));
+  std::vector<double> area(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) {
+    const int e = mesh_->leaves()[static_cast<size_t>(i)];
+    rho[static_cast<size_t>(i)] = mesh_->reflectance()[static_cast<size_t>(e)];
+    emission[static_cast<size_t>(i)] = mesh_->exitance()[static_cast<size_t>(e)];
+    area[static_cast<size_t>(i)] = mesh_->element(e).area;
+  }
+
+  if (method == "full") {
+    if (full_matrix_bytes(n) > kFullMatrixMaxBytes)
+      throw InputError(fmt::format(
+          "radiosity: method full needs {:.1f} GiB of form factors for {} patches (limit {:.0f} "
+          "GiB); use method hierarchical or fewer patches",
+          full_matrix_bytes(n) / (1ull << 30), n, kFullMatrixMaxBytes / (1ull << 30)));
+    FormFactorOptions fo;
+    fo.method = ff == "hemicube"  ? FormFactorMethod::kHemicube
+                : ff == "raycast" ? FormFactorMethod::kRaycast
+                                  : FormFactorMethod::kAnalytic;
+    fo.hemicube_res = inum("hemicube_res");
+    fo.hemicube_points = inum("hemicube_points");
+    fo.raycast_samples = inum("raycast_samples");
+    fo.analytic_order = inum("quadrature_order");
+    fo.seed = seed;
+    FormFactorMatrix F = compute_form_factor_matrix(*mesh_, *accel_, fo);
+    stats_.form_factor_s = F.seconds;
+    stats_.form_factors = F.evaluations;
+    stats_.rays += F.rays;
+    stats_.bytes = F.bytes();
+    for (float f : F.f) stats_.links += f != 0.0f;
+    log_info("radiosity: {} form factors ({}) in {:.2f} s ({:.3g} per second, {} rays), {:.1f} MB",
+             F.evaluations, ff, F.seconds, F.evaluations / std::max(F.seconds, 1e-9), F.rays,
+             F.bytes() / 1e6);
+    std::vector<Color> e_total(static_cast<size_t>(n));
+    for (size_t i = 0; i < e_total.size(); ++i) e_total[i] = emission[i] + rho[i] * direct[i];
+    SolveOptions so;
+    so.kind = solver == "jacobi"     ? SolverKind::kJacobi
+              : solver == "shooting" ? SolverKind::kShooting
+                                     : SolverKind::kGaussSeidel;
+    so.tolerance = tolerance;
+    so.max_iterations = max_iterations;
+    const SolveResult r = solve_radiosity(F, e_total, rho, area, so, leaf_radiosity_);
+    stats_.solve_s = r.seconds;
+    stats_.iterations = r.iterations;
+    stats_.residual = r.residual;
+    stats_.converged = r.converged;
+    stats_.energy = energy_balance(F, emission, direct, rho, area, leaf_radiosity_);
+    if (so.kind == SolverKind::kShooting)
+      for (size_t i = 0; i < leaf_radiosity_.size(); ++i)
+        leaf_radiosity_[i] += rho[i] * r.ambient;  // Cohen et al. 1988 section 4
+    log_info("radiosity: {} {} {} in {:.2f} s, residual {:.3g}{}", solver,
+             so.kind == SolverKind::kShooting ? "shots" : "iterations", r.iterations, r.seconds,
+             r.residual, r.converged ? "" : " (not converged: max_iterations)");
+  } else {
+    if (ff == "hemicube")
+      throw InputError(
+          "radiosity: form_factors hemicube needs method full (a hemicube gives a whole row of "
+          "the matrix; hierarchical links are estimated pair by pair: raycast or analytic)");
+    if (solver == "shooting")
+      throw InputError(
+          "radiosity: solver shooting needs method full (hierarchical radiosity gathers along "
+          "links: jacobi or gauss_seidel)");
+    HierarchicalOptions ho;
+    ho.bf_epsilon = num("bf_epsilon");
+    ho.visibility_rays = ff == "analytic" ? 0 : inum("visibility_rays");
+    ho.tolerance = tolerance;
+    ho.max_iterations = max_iterations;
+    ho.gauss_seidel = solver == "gauss_seidel";
+    ho.seed = seed;
+    HierarchicalRadiosity hr(*mesh_, *accel_, direct, ho);
+    const HierarchicalResult r = hr.solve();
+    leaf_radiosity_ = hr.leaf_radiosity();
+    stats_.solve_s = r.seconds;
+    stats_.iterations = r.iterations;
+    stats_.residual = r.residual;
+    stats_.converged = r.converged;
+    stats_.links = r.links;
+    stats_.form_factors = r.form_factors;
+    stats_.rays += r.rays;
+    stats_.bytes = r.bytes;
+    stats_.energy = hr.energy_balance();
+    log_info(
+        "radiosity: hierarchical: {} links, {} form factors, {} refinement passes, {} sweeps in "
+        "{:.2f} s, residual {:.3g}, {:.1f} MB",
+        r.links, r.form_factors, r.refinements, r.iterations, r.seconds, r.residual, r.bytes / 1e6);
+  }
+  log_info("radiosity: energy {}", stats_.energy.describe());
+
+  const std::string path = str("export");
+  if (!path.empty()) {
+    write_patches_ply(path, *mesh_, leaf_radiosity_);
+    log_info("radiosity: wrote {} patches to '{}'", n, path);
+  }
+
+  std::string display = str("display");
+  if (!setting_given(scene, "radiosity", "display") &&
+      setting_given(scene, "radiosity", "final_gather"))
+    display = "final_gather";
+  mode_ = display == "flat"     ? DisplayMode::kFlat
+          : display == "smooth" ? DisplayMode::kSmooth
+                                : DisplayMode::kFinalGather;
+  gather_rays_ = inum("final_gather");
+  display_ =
+      std::make_unique<RadiosityDisplay>(*mesh_, *accel_, leaf_radiosity_, *lights_, *emitters_);
+}
+
+void RadiosityIntegrator::render(Film& film, RenderControl& control) {
+  const int width = film.width();
+  const uint64_t seed = scene_->render.seed;
+  run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
+    uint64_t rays = 0;
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        // As `path`: the pixel position from an Owen-scrambled (0,2)-sequence seeded by the
+        // pixel, the rest from a PCG stream of its own per (pixel, pass).
+        const uint64_t ps = pixel_seed(seed, x, y, width);
+        const Vec2 u = sobol_owen_2d(static_cast<uint32_t>(pass), static_cast<uint32_t>(ps));
+        Pcg32 rng(hash_combine(ps, static_cast<uint64_t>(pass)), ps);
+        const Vec2 lens(rng.next_float01(), rng.next_float01());
+        const Ray ray = camera_->generate_ray(x + u.x, y + u.y, lens);
+        film.add_sample(x, y, display_->radiance(ray, mode_, gather_rays_, rng, &rays));
+      }
+    control.rays_traced += rays;
+  });
+}
+
+}  // namespace candela

@@ -1,0 +1,148 @@
+#include "candela/radiosity/display.h"
+
+#include <cmath>
+#include <unordered_map>
+
+#include "candela/core/sampling.h"
+#include "candela/materials/opengl_coefficients.h"
+
+namespace candela {
+
+namespace {
+
+struct VertexKey {
+  long long x, y, z;
+  int group;  // shape * 2 + side
+  bool operator==(const VertexKey&) const = default;
+};
+struct VertexKeyHash {
+  size_t operator()(const VertexKey& k) const {
+    return static_cast<size_t>(
+        hash_combine(hash_combine(static_cast<uint64_t>(k.x), static_cast<uint64_t>(k.y)),
+                     hash_combine(static_cast<uint64_t>(k.z), static_cast<uint64_t>(k.group))));
+  }
+};
+
+}  // namespace
+
+RadiosityDisplay::RadiosityDisplay(const PatchMesh& mesh, const Accel& accel,
+                                   std::span<const Color> leaf_radiosity,
+                                   const DirectLights& lights, const EmitterSampler& emitters)
+    : mesh_(mesh), accel_(accel), lights_(lights), emitters_(emitters) {
+  const size_t n = mesh.leaves().size();
+  reflected_.resize(n);
+  for (size_t i = 0; i < n; ++i)
+    reflected_[i] = leaf_radiosity[i] - mesh.exitance()[static_cast<size_t>(mesh.leaves()[i])];
+
+  // Shared vertices: corners at the same position (to 1e-7 of the scene size) on the same shape
+  // and side, with normals within 45 degrees.
+  double extent = 0.0;
+  for (int leaf : mesh.leaves())
+    extent = std::max(extent, max_component(glm::abs(mesh.element(leaf).origin)));
+  const double q = 1e-7 * std::max(extent, 1e-30);
+  std::unordered_map<VertexKey, std::vector<int>, VertexKeyHash> index;
+  std::vector<Vec3> vertex_normal;
+  std::vector<double> weight;
+  corners_.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const Element& e = mesh.element(mesh.leaves()[i]);
+    const Surface& s = mesh.surfaces()[static_cast<size_t>(e.surface)];
+    const auto c = e.corners();
+    for (int k = 0; k < 4; ++k) {
+      if (k >= e.corner_count()) {
+        corners_[i][static_cast<size_t>(k)] = -1;
+        continue;
+      }
+      const Vec3& p = c[static_cast<size_t>(k)];
+      const VertexKey key{std::llround(p.x / q), std::llround(p.y / q), std::llround(p.z / q),
+                          s.shape * 2 + (s.back ? 1 : 0)};
+      std::vector<int>& ids = index[key];
+      int id = -1;
+      for (int v : ids)
+        if (glm::dot(vertex_normal[static_cast<size_t>(v)], e.normal) > 0.7071) id = v;
+      if (id < 0) {
+        id = static_cast<int>(vertex_value_.size());
+        ids.push_back(id);
+        vertex_value_.push_back(Color(0.0));
+        vertex_normal.push_back(e.normal);
+        weight.push_back(0.0);
+      }
+      vertex_value_[static_cast<size_t>(id)] += e.area * reflected_[i];
+      weight[static_cast<size_t>(id)] += e.area;
+      corners_[i][static_cast<size_t>(k)] = id;
+    }
+  }
+  for (size_t v = 0; v < vertex_value_.size(); ++v)
+    if (weight[v] > 0.0) vertex_value_[v] /= weight[v];
+}
+
+Color RadiosityDisplay::reflected_smooth(const PatchLocation& loc) const {
+  const Element& e = mesh_.element(loc.element);
+  const auto& c = corners_[static_cast<size_t>(e.leaf)];
+  const auto value = [&](int k) {
+    return vertex_value_[static_cast<size_t>(c[static_cast<size_t>(k)])];
+  };
+  const double u = std::clamp(loc.u, 0.0, 1.0), v = std::clamp(loc.v, 0.0, 1.0);
+  if (e.triangle) {
+    const double w0 = std::max(0.0, 1.0 - u - v);
+    return (w0 * value(0) + u * value(1) + v * value(2)) / (w0 + u + v);
+  }
+  return (1.0 - u) * (1.0 - v) * value(0) + u * (1.0 - v) * value(1) + u * v * value(2) +
+         (1.0 - u) * v * value(3);
+}
+
+Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng,
+                                 uint64_t* rays) const {
+  const std::optional<Hit> hit = accel_.intersect(ray);
+  ++*rays;
+  if (!hit) return lights_.environment(ray.direction);
+  const Scene& scene = mesh_.scene();
+  const Material& m = scene.materials[static_cast<size_t>(hit->material)];
+  // DESIGN.md section 2: emission leaves the front side only, unless two_sided.
+  const Color le = (hit->front_face || m.two_sided) ? m.emission : Color(0.0);
+  const PatchLocation loc = mesh_.locate(*hit);
+  if (loc.element < 0) return le;
+  const int leaf = mesh_.element(loc.element).leaf;
+  if (mode == DisplayMode::kFlat) return le + reflected_flat(leaf) * kInvPi;
+  if (mode == DisplayMode::kSmooth) return le + reflected_smooth(loc) * kInvPi;
+
+  // Final gather.
+  const Vec3 n = hit->front_face ? hit->n_geo : -hit->n_geo;
+  const Color rho = clamp01(opengl_coefficients(m, scene, hit->uv, hit->front_face).diffuse);
+  if (is_black(rho)) return le;
+  Color irradiance = lights_.irradiance(accel_, hit->p, n, rays);
+  if (const auto s =
+          emitters_.sample(rng.next_float01(), Vec2(rng.next_float01(), rng.next_float01()))) {
+    const Vec3 w = s->p - hit->p;
+    const double d2 = glm::dot(w, w), d = std::sqrt(d2);
+    const double cos_x = glm::dot(n, w) / d, cos_y = -glm::dot(s->n, w) / d;
+    if (cos_x > 0.0 && cos_y > 0.0) {
+      ++*rays;
+      if (!accel_.occluded(shadow_ray_to(hit->p, n, s->p)))
+        irradiance += s->radiance * (cos_x * cos_y / (d2 * s->pdf_area));
+    }
+  }
+  Vec3 t1, t2;
+  orthonormal_basis(n, t1, t2);
+  Color gathered(0.0);
+  const auto pattern = rng.next_u32();
+  for (int i = 0; i < gather_rays; ++i) {
+    const Vec2 u =
+        cmj_sample(static_cast<uint32_t>(i), static_cast<uint32_t>(gather_rays), pattern);
+    const Vec3 l = sample_cosine_hemisphere(u);
+    const Ray g = spawn_ray(hit->p, n, l.x * t1 + l.y * t2 + l.z * n);
+    ++*rays;
+    const std::optional<Hit> h2 = accel_.intersect(g);
+    if (!h2) {
+      gathered += lights_.environment(g.direction);
+      continue;
+    }
+    const PatchLocation l2 = mesh_.locate(*h2);
+    if (l2.element >= 0) gathered += reflected_flat(mesh_.element(l2.element).leaf) * kInvPi;
+  }
+  // Lambert: L = L_e + (rho/pi) E_direct + rho mean(L_i) with cosine-distributed rays.
+  return le + rho * (irradiance * kInvPi) +
+         (gather_rays > 0 ? rho * gathered / static_cast<double>(gather_rays) : Color(0.0));
+}
+
+}  // namespace candela

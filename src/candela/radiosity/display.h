@@ -1,0 +1,54 @@
+// Images from a radiosity solution (the seed chapter, section 6.5.3: "render with flat
+// shading"). A diffuse patch of radiosity B has radiance B / pi (DESIGN.md section 3); emitters
+// seen directly show their L_e.
+//   flat          one shade per patch: L_e + (B - E) / pi
+//   smooth        (B - E) interpolated from vertex values, each the area-weighted mean of the
+//                 patches around the vertex on the same shape and side whose normals are within
+//                 45 degrees (Gouraud shading of the solution, Cohen & Wallace 1993 section 9.2)
+//   final_gather  one bounce from the solution at each visible point (Reichert 1992; Cohen &
+//                 Wallace section 9.3.3): direct light from emitters by next-event estimation and
+//                 from point/spot/directional lights exactly, plus rho times the mean over N
+//                 cosine-distributed rays of the reflected radiance (B - E) / pi at their hits,
+//                 so meshing artefacts of the first bounce disappear.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "candela/core/rng.h"
+#include "candela/geometry/accel.h"
+#include "candela/radiosity/direct_light.h"
+#include "candela/radiosity/patch_mesh.h"
+
+namespace candela {
+
+enum class DisplayMode { kFlat, kSmooth, kFinalGather };
+
+class RadiosityDisplay {
+ public:
+  // leaf_radiosity: B per leaf. All references must outlive the display.
+  RadiosityDisplay(const PatchMesh& mesh, const Accel& accel, std::span<const Color> leaf_radiosity,
+                   const DirectLights& lights, const EmitterSampler& emitters);
+
+  // Radiance arriving along a camera ray.
+  Color radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng,
+                 uint64_t* rays) const;
+
+  // Reflected radiosity B - E of a leaf, flat and interpolated at (u, v) in it.
+  Color reflected_flat(int leaf) const { return reflected_[static_cast<size_t>(leaf)]; }
+  Color reflected_smooth(const PatchLocation& loc) const;
+  int vertex_count() const { return static_cast<int>(vertex_value_.size()); }
+
+ private:
+  const PatchMesh& mesh_;
+  const Accel& accel_;
+  const DirectLights& lights_;
+  const EmitterSampler& emitters_;
+  std::vector<Color> reflected_;             // per leaf
+  std::vector<std::array<int, 4>> corners_;  // per leaf: vertex ids
+  std::vector<Color> vertex_value_;
+};
+
+}  // namespace candela

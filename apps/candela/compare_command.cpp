@@ -75,6 +75,12 @@ int run_compare(const CompareOptions& o) {
                     st.standard_error.b)
             .c_str());
   }
+  for (size_t i = 0; i < results.size(); ++i)
+    if (results[i].spp < 2)
+      std::printf(
+          "note: %s has %d sample per pixel, so its standard error cannot be estimated "
+          "(shown as 0); give --spp 2 or more for Monte Carlo integrators\n",
+          labels[i].c_str(), results[i].spp);
   bool all_agree = true;
   std::printf(
       "\npair                     relative difference of means (R, G, B)  blocks outside "

@@ -54,4 +54,22 @@ inline Vec3 reflect_about(const Vec3& w, const Vec3& n) {
   return 2.0 * glm::dot(w, n) * n - w;
 }
 
+// x^e for the OpenGL spot exponent and shininess, x in [0, 1] (used by `local`'s OpenGL
+// equation and by every integrator's spot lights, so that they agree bit for bit). 0 and 1 are
+// common (the spot lights that stand for emitters have exponent 1, diffuse materials shininess 0)
+// and OpenGL shininess is mostly a small integer (the spec clamps it to [0, 128]): std::pow costs
+// 15-30 ns, repeated squaring a few multiplications (within a few ulps of pow).
+inline double pow_exponent(double x, double e) {
+  if (e == 0.0) return 1.0;  // 0^0 = 1 (spec section 2.14.1)
+  if (e == 1.0) return x;
+  if (e > 0.0 && e <= 128.0 && e == std::floor(e)) {
+    auto n = static_cast<unsigned>(e);
+    double result = 1.0;
+    for (double base = x; n != 0; n >>= 1, base *= base)
+      if (n & 1u) result *= base;
+    return result;
+  }
+  return std::pow(x, e);
+}
+
 }  // namespace candela

@@ -48,22 +48,6 @@ struct AreaData {
   Distribution1D by_area;  // picks a triangle in proportion to its area
 };
 
-// x^e for the spot exponent, x in [0, 1]: the same arithmetic as opengl_lighting.cpp's
-// pow_exponent, so that the spot factor equals `local`'s bit for bit (0^0 = 1, OpenGL 2.1
-// specification section 2.14.1).
-double pow_exponent(double x, double e) {
-  if (e == 0.0) return 1.0;
-  if (e == 1.0) return x;
-  if (e > 0.0 && e <= 128.0 && e == std::floor(e)) {
-    auto n = static_cast<unsigned>(e);
-    double result = 1.0;
-    for (double base = x; n != 0; n >>= 1, base *= base)
-      if (n & 1u) result *= base;
-    return result;
-  }
-  return std::pow(x, e);
-}
-
 // 1 - cos(theta_max) of the cone a sphere of squared sine sin2_max = r^2 / d_c^2 subtends,
 // written s / (1 + sqrt(1 - s)) to avoid the cancellation of 1 - sqrt(1 - s) for distant
 // spheres (pbrt 4e section 6.2.4 switches to the Taylor series s/2 instead).

@@ -325,13 +325,8 @@ void PathIntegrator::render(Film& film, RenderControl& control) {
     uint64_t rays = 0, bad = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
-        const uint64_t ps = pixel_seed(seed, x, y, width);
-        // Pixel position: an Owen-scrambled (0,2)-sequence, stratified at every pass count;
-        // the rest of the path from a PCG stream of its own per (pixel, pass).
-        const Vec2 u = sobol_owen_2d(static_cast<uint32_t>(pass), static_cast<uint32_t>(ps));
-        Pcg32 rng(hash_combine(ps, static_cast<uint64_t>(pass)), ps);
-        const Vec2 lens(rng.next_float01(), rng.next_float01());
-        const Ray ray = camera_->generate_ray(x + u.x, y + u.y, lens);
+        Pcg32 rng;
+        const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width, pass, &rng);
         AovSample aov;
         std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
         if (automaton_) lpe_out.fill(Color(0.0));

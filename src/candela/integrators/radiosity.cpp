@@ -233,13 +233,8 @@ void RadiosityIntegrator::render(Film& film, RenderControl& control) {
     uint64_t rays = 0;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
-        // As `path`: the pixel position from an Owen-scrambled (0,2)-sequence seeded by the
-        // pixel, the rest from a PCG stream of its own per (pixel, pass).
-        const uint64_t ps = pixel_seed(seed, x, y, width);
-        const Vec2 u = sobol_owen_2d(static_cast<uint32_t>(pass), static_cast<uint32_t>(ps));
-        Pcg32 rng(hash_combine(ps, static_cast<uint64_t>(pass)), ps);
-        const Vec2 lens(rng.next_float01(), rng.next_float01());
-        const Ray ray = camera_->generate_ray(x + u.x, y + u.y, lens);
+        Pcg32 rng;
+        const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width, pass, &rng);
         film.add_sample(x, y, display_->radiance(ray, mode_, gather_rays_, rng, &rays));
       }
     control.rays_traced += rays;

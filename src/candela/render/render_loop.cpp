@@ -19,6 +19,15 @@ Vec2 pixel_sample(uint64_t seed, int x, int y, int width, int pass, int spp) {
                     static_cast<uint32_t>(pixel_seed(seed, x, y, width)));
 }
 
+Ray progressive_camera_ray(const Camera& camera, uint64_t seed, int x, int y, int width, int pass,
+                           Pcg32* rng) {
+  const uint64_t ps = pixel_seed(seed, x, y, width);
+  const Vec2 u = sobol_owen_2d(static_cast<uint32_t>(pass), static_cast<uint32_t>(ps));
+  *rng = Pcg32(hash_combine(ps, static_cast<uint64_t>(pass)), ps);
+  const Vec2 lens(rng->next_float01(), rng->next_float01());
+  return camera.generate_ray(x + u.x, y + u.y, lens);
+}
+
 int run_tiled_passes(const Film& film, RenderControl& control,
                      const std::function<void(const Tile&, int pass)>& fn) {
   const int width = film.width(), height = film.height();

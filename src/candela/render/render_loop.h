@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <functional>
 
+#include "candela/camera/camera.h"
 #include "candela/core/math.h"
+#include "candela/core/rng.h"
 #include "candela/film/film.h"
 #include "candela/render/render_control.h"
 
@@ -34,5 +36,13 @@ uint64_t pixel_seed(uint64_t seed, int x, int y, int width);
 // `local` and `whitted` are exactly reproducible from the formulas, DESIGN.md section 2),
 // otherwise correlated multi-jittered samples (Kensler 2013), stratified within the pixel.
 Vec2 pixel_sample(uint64_t seed, int x, int y, int width, int pass, int spp);
+
+// The camera ray of sample `pass` of pixel (x, y) for the Monte Carlo integrators (`path`,
+// `radiosity`'s final gather): the pixel position from an Owen-scrambled (0,2)-sequence seeded
+// by the pixel, stratified at every pass count whatever the budget; *rng is seeded with a PCG
+// stream of its own per (pixel, pass), draws the lens point and is left for the rest of the
+// sample. A pixel's samples thus depend only on (seed, pixel, pass).
+Ray progressive_camera_ray(const Camera& camera, uint64_t seed, int x, int y, int width, int pass,
+                           Pcg32* rng);
 
 }  // namespace candela

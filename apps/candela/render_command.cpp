@@ -153,7 +153,10 @@ int run_render(const RenderOptions& o) {
               image_format_for_writing(output) == ImageFormat::kExr ? result.film->aov_layers()
                                                                     : std::vector<ImageLayer>{});
   const std::string checkpoint = output + ".ckpt";
-  if (!result.complete) {
+  if (!result.complete && !find_integrator(result.integrator).resumable) {
+    log_info("no checkpoint: '{}' cannot resume; the image so far is in '{}'", result.integrator,
+             output);
+  } else if (!result.complete) {
     write_checkpoint(checkpoint, scene, result.spp, *result.film);
     log_info("wrote checkpoint '{}'; continue with: candela render {} -o {} --resume {}",
              checkpoint, o.scene, output, checkpoint);

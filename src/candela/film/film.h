@@ -63,6 +63,14 @@ class Film {
     p.sum_sq += radiance * radiance;
     p.count += 1;
   }
+  // Sets pixel (x, y) to `value` as if it were the mean of `count` samples, with variance 0: for
+  // progressive estimators whose image is not a mean of independent samples (`sppm`).
+  void set_pixel(int x, int y, const Color& value, uint32_t count) {
+    Pixel& p = pixels_[index(x, y)];
+    p.sum = value * static_cast<double>(count);
+    p.sum_sq = value * value * static_cast<double>(count);
+    p.count = count;
+  }
   // Turns on the AOV buffers (albedo, normal, depth); call before the first add_aov.
   void enable_aovs();
   bool has_aovs() const { return aovs_.size() != 0; }

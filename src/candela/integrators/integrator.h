@@ -49,6 +49,7 @@ struct IntegratorInfo {
   std::function<std::unique_ptr<Integrator>()> create;
   bool has_ray_tree = false;  // explain_pixel() gives the ray tree (--ray-tree)
   bool supports_lpe = false;  // honours render.paths and render.lpe_layers (docs/LPE.md)
+  bool resumable = true;      // a checkpoint (Film state) is enough to continue its render
 };
 
 const std::vector<IntegratorInfo>& integrator_registry();

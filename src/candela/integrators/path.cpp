@@ -39,15 +39,6 @@ double power_heuristic(double pdf_a, double pdf_b) {
   return a + b > 0.0 ? a / (a + b) : 0.0;
 }
 
-// Beer-Lambert transmittance of the segment a ray travelled inside an absorbing dielectric:
-// a hit on the back side of such a material ends a segment inside it.
-Color segment_transmittance(const Material& m, const Hit& hit, double length) {
-  if (hit.front_face) return Color(1.0);
-  const auto* d = std::get_if<DielectricMaterial>(&m.model);
-  if (!d || d->absorption == Color(0.0)) return Color(1.0);
-  return glm::exp(-d->absorption * length);
-}
-
 // f split by lobe; a BSDF with one kind of non-delta lobe needs no second evaluation.
 BsdfLobes lobes_of(const Bsdf& bsdf, const Vec3& wo, const Vec3& wi, const Color& f) {
   if (!(bsdf.flags() & kBsdfGlossy)) return {f, Color(0.0)};
@@ -212,7 +203,8 @@ Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays
     }
     const Material& material = scene.materials[hit->material];
     const Vec3 wo = -ray.direction;
-    const Color transmittance = segment_transmittance(material, *hit, glm::length(hit->p - prev_p));
+    const Color transmittance =
+        segment_transmittance(material, hit->front_face, glm::length(hit->p - prev_p));
     beta *= transmittance;
     if (labels) labels->scale(transmittance);
 

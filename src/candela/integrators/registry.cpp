@@ -4,7 +4,9 @@
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local.h"
 #include "candela/integrators/path.h"
+#include "candela/integrators/photon.h"
 #include "candela/integrators/radiosity.h"
+#include "candela/integrators/sppm.h"
 #include "candela/integrators/whitted.h"
 
 namespace candela {
@@ -28,6 +30,15 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "shooting or hierarchical solve, flat / smooth / final-gather display (seed chapter "
        "6.5.3)",
        radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }},
+      {"photon",
+       "Photon mapping: global and caustic maps (L (S|D)* D), k-NN radiance estimate, direct "
+       "light by ray tracing, final gathering (seed chapter 6.5.4; Jensen 2001)",
+       photon_settings_schema(), [] { return std::make_unique<PhotonIntegrator>(); }},
+      {"sppm",
+       "Stochastic progressive photon mapping: visible points, photon passes, shared radius "
+       "reduction; consistent (Hachisuka & Jensen 2009)",
+       sppm_settings_schema(), [] { return std::make_unique<SppmIntegrator>(); }, false, false,
+       false},
   };
   return registry;
 }

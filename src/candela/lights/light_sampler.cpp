@@ -5,48 +5,13 @@
 #include <cmath>
 
 #include "candela/core/sampling.h"
+#include "candela/lights/light_sampler_impl.h"
 
 namespace candela {
 
+using namespace light_detail;
+
 namespace {
-
-enum class Kind { kPoint, kDirectional, kEnvironment, kArea };
-
-struct Entry {
-  Kind kind;
-  int index;  // into Impl::points / directionals / areas (unused for the environment)
-};
-
-// A point or spot light (DESIGN.md section 2).
-struct PointData {
-  Vec3 position{0.0};
-  Color intensity{0.0};
-  Vec3 attenuation{0.0, 0.0, 1.0};
-  bool spot = false;  // cutoff 180 is a point light, as in make_local_lights
-  Vec3 axis{0.0, 0.0, -1.0};
-  double cos_cutoff = -1.0;
-  double exponent = 0.0;
-};
-
-struct DirectionalData {
-  Vec3 to_light{0.0, 0.0, 1.0};  // -direction, unit
-  Color irradiance{0.0};
-};
-
-// One emissive shape: a sphere, or every emissive triangle of a mesh (of any of its materials).
-struct AreaData {
-  int shape = -1;
-  bool sphere = false;
-  Vec3 center{0.0};
-  double radius = 0.0;
-  double area = 0.0;
-  std::vector<std::array<Vec3, 3>> triangles;
-  std::vector<Vec3> normals;    // unit front normals
-  std::vector<Color> radiance;  // per triangle (a sphere: one entry)
-  std::vector<char> two_sided;  // per triangle (a sphere: one entry)
-  bool any_two_sided = false;
-  Distribution1D by_area;  // picks a triangle in proportion to its area
-};
 
 // 1 - cos(theta_max) of the cone a sphere of squared sine sin2_max = r^2 / d_c^2 subtends,
 // written s / (1 + sqrt(1 - s)) to avoid the cancellation of 1 - sqrt(1 - s) for distant
@@ -73,14 +38,6 @@ double area_to_solid_angle_pdf(const Vec3& p, const Vec3& p_light, const Vec3& n
   return d2 / (cos_light * area);
 }
 
-// The integral over the sphere of the OpenGL spot factor max(cos, 0)^e inside the cutoff cone:
-// 2 pi int_{cos cutoff}^1 mu^e d mu = 2 pi (1 - cos^{e+1} cutoff) / (e + 1) (cos clamped at 0
-// beyond 90 degrees; e = 0, where 0^0 = 1: 2 pi (1 - cos cutoff)).
-double spot_solid_angle(double cos_cutoff, double e) {
-  if (e == 0.0) return 2.0 * kPi * (1.0 - cos_cutoff);
-  return 2.0 * kPi * (1.0 - std::pow(std::max(cos_cutoff, 0.0), e + 1.0)) / (e + 1.0);
-}
-
 // Solid-angle density of a direction d (unit) from the equirect distribution: p(omega) =
 // p(u, v) / (2 pi^2 sin theta), the Jacobian of the lat-long map d omega = 2 pi^2 sin theta du dv
 // (pbrt 3e section 14.2.4, InfiniteAreaLight::Pdf; pbrt 4e section 12.5.2 samples its
@@ -93,37 +50,10 @@ double equirect_pdf(const Distribution2D& dist, const Vec3& d) {
 
 }  // namespace
 
-struct LightSampler::Impl {
-  std::vector<Entry> lights;
-  std::vector<double> powers;
-  Distribution1D pick;
-  std::vector<PointData> points;
-  std::vector<DirectionalData> directionals;
-  std::vector<AreaData> areas;
-  std::vector<int> light_of_shape;  // by shape index, -1 if not emissive
-  Environment environment;
-  int environment_light = -1;
-  bool environment_map = false;  // importance sampled by environment_dist, else uniform
-  Distribution2D environment_dist;
-
-  // A point or spot light whose spot factor integrates to `solid` over the sphere: Phi = solid I.
-  void add_point(const PointData& d, double solid) {
-    lights.push_back({Kind::kPoint, static_cast<int>(points.size())});
-    powers.push_back(solid * luminance(d.intensity));
-    points.push_back(d);
-  }
-  double pick_pmf(int light) const {
-    return light >= 0 && light < static_cast<int>(lights.size())
-               ? pick.pmf(static_cast<size_t>(light))
-               : 0.0;
-  }
-  // Fills s (no copies of the ~130-byte sample on the hot path); false if nothing is sent.
-  bool sample_area(const AreaData& a, const Vec3& p, const Vec3& side, const Vec2& u,
-                   LightSample& s) const;
-  double pdf_area(const AreaData& a, const Vec3& p, const Vec3& side, const Vec3& p_light,
-                  const Vec3& n_front) const;
-  double pdf_environment(const Vec3& d) const;
-};
+double light_detail::spot_solid_angle(double cos_cutoff, double e) {
+  if (e == 0.0) return 2.0 * kPi * (1.0 - cos_cutoff);
+  return 2.0 * kPi * (1.0 - std::pow(std::max(cos_cutoff, 0.0), e + 1.0)) / (e + 1.0);
+}
 
 namespace {
 // Whether reference point p (seen from the side of `side`, see LightSampler::sample) is outside
@@ -281,6 +211,8 @@ LightSampler::LightSampler(const Scene& scene, const Bounds3& scene_bounds) {
   // sections 12.4-12.5). Without extent (no shapes, or a single point) 1 is used.
   double r = scene_bounds.empty() ? 0.0 : 0.5 * glm::length(scene_bounds.hi - scene_bounds.lo);
   if (!(r > 0.0) || !std::isfinite(r)) r = 1.0;
+  impl->scene_radius = r;
+  impl->scene_center = scene_bounds.empty() ? Vec3(0.0) : 0.5 * (scene_bounds.lo + scene_bounds.hi);
 
   // Powers (luminance of the flux Phi, pbrt 4e section 12.6.2 PowerLightSampler):
   //   point:       Phi = 4 pi I (pbrt 4e section 12.1, PointLight::Phi); with an attenuation other

@@ -12,6 +12,7 @@
 
 #include "candela/core/distribution.h"
 #include "candela/geometry/accel.h"
+#include "candela/geometry/ray.h"
 #include "candela/lights/emitters.h"
 #include "candela/lights/environment.h"
 #include "candela/scene/scene.h"
@@ -31,6 +32,24 @@ struct LightSample {
                           // for delta lights the picking probability alone
   int light = -1;         // index of the light in the sampler
 };
+
+// A ray leaving a light, for photon tracing (pbrt 4e section 12.1-12.5, Light::SampleLe): the
+// flux it carries is L_e |cos theta| / (pdf_position pdf_direction pick), so that its mean over
+// samples is the lights' total emitted flux (W), sum over lights of the Phi of power().
+struct EmissionSample {
+  Ray ray;
+  Color flux{0.0};
+  // Point and spot lights: the photon's flux at its first hit, at distance d, is to be multiplied
+  // by f(d) d^2 = d^2 / (a + b d + c d^2) (DESIGN.md's attenuation, `attenuation` = (a, b, c)):
+  // the photons' own density already falls as 1/d^2, so the product gives the irradiance
+  // I f(d) cos theta that `local` and `path` use. 1 for the default (0, 0, 1).
+  bool attenuated = false;
+  Vec3 attenuation{0.0, 0.0, 1.0};
+  int light = -1;
+};
+
+// f(d) d^2 for an emission sample's attenuation (see EmissionSample).
+double photon_attenuation(const EmissionSample& s, double distance);
 
 class LightSampler {
  public:
@@ -56,6 +75,13 @@ class LightSampler {
   // of BSDF-sampled rays that hit an emitter. 0 if the shape emits nothing.
   double pdf_shape(const Vec3& p, int shape, const Vec3& p_light, const Vec3& n_light,
                    const Vec3& side = Vec3(0.0)) const;
+  // A photon: a light picked by power with u_pick, a point on it with u_position and a direction
+  // with u_direction (light_emission.cpp gives each kind's densities). Directional lights and the
+  // environment send their rays from a disk of the scene's bounding-sphere radius, outside the
+  // scene. nullopt if the picked light sends nothing.
+  std::optional<EmissionSample> sample_emission(double u_pick, const Vec2& u_position,
+                                                const Vec2& u_direction) const;
+
   // Radiance of the environment along a ray leaving the scene in unit direction d, and the pdf
   // (picking included) with which sample() produces d.
   Color environment_radiance(const Vec3& d) const;

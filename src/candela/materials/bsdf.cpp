@@ -61,6 +61,13 @@ Frame::Frame(const Vec3& normal) : n(normal) {
   orthonormal_basis(n, s, t);
 }
 
+Color segment_transmittance(const Material& m, bool front_face, double length) {
+  if (front_face) return Color(1.0);
+  const auto* d = std::get_if<DielectricMaterial>(&m.model);
+  if (!d || d->absorption == Color(0.0)) return Color(1.0);
+  return glm::exp(-d->absorption * length);
+}
+
 double phong_energy_scale(const Color& k_d, const Color& k_s) {
   const double m = max_component(k_d + k_s);
   return m > 1.0 ? 1.0 / m : 1.0;

@@ -142,6 +142,11 @@ class Bsdf {
   uint8_t flags_ = kBsdfNone;
 };
 
+// Beer-Lambert transmittance exp(-sigma_a length) of the segment a ray travelled inside an
+// absorbing dielectric: a hit on the back side (front_face false) of such a material ends a
+// segment inside it; 1 otherwise.
+Color segment_transmittance(const Material& m, bool front_face, double length);
+
 // The factor s <= 1 by which a Phong material's k_d and k_s are both scaled so that
 // max over channels of (k_d + k_s) s <= 1 (energy conservation); 1 if already conserving.
 double phong_energy_scale(const Color& k_d, const Color& k_s);

@@ -41,6 +41,11 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
     for (const auto& [name, expression] : scene.render.lpe_layers) names.push_back(name);
     result.film->enable_layers(std::move(names));
   }
+  if (!resume_checkpoint.empty() && !info->resumable)
+    throw InputError(fmt::format(
+        "integrator '{}' cannot resume from a checkpoint (its state is more than the image); "
+        "render again without --resume",
+        info->name));
   if (!resume_checkpoint.empty()) {
     const CheckpointInfo info = read_checkpoint(resume_checkpoint, scene, *result.film);
     if (control.spp <= 0) control.spp = info.spp;

@@ -1,0 +1,65 @@
+// `photon`: photon mapping (Jensen 1996, 2001; the seed chapter section 6.5.4). Photons traced
+// from the lights along L (S|D)* D fill a global map (every non-specular hit) and a caustic map
+// (L S+ D, from photons of their own); the image is then ray traced: specular surfaces
+// recursively (L S* E), and at the first non-specular surface
+//   direct light    by light sampling (L D E),
+//   caustics        from the caustic map's radiance estimate (L S+ D E),
+//   indirect light  by final gathering: `gather_rays` BSDF-sampled rays, followed through
+//                   specular surfaces, read the global map at the surface they reach
+//                   (L (S|D)* D S* D E), optionally from irradiance precomputed at a quarter of
+//                   the global photons (Christensen 1999) on Lambertian surfaces.
+// These partition the paths, so the sum counts each once. `mode: direct_visualisation` shows
+// the global map's estimate at the first non-specular hit instead (the seed's "direct
+// visualisation"), with no gathering.
+//
+// Settings (render.photon): count, caustic_count, k, max_radius, filter, cone_k, gather_rays,
+// irradiance_cache, mode; render.max_depth bounds photon and eye paths.
+#pragma once
+
+#include <memory>
+
+#include "candela/camera/camera.h"
+#include "candela/geometry/accel.h"
+#include "candela/integrators/integrator.h"
+#include "candela/lights/light_sampler.h"
+#include "candela/photon/density_estimate.h"
+#include "candela/photon/eye_path.h"
+#include "candela/photon/photon_tracer.h"
+
+namespace candela {
+
+std::vector<SettingSpec> photon_settings_schema();
+
+class PhotonIntegrator : public Integrator {
+ public:
+  void prepare(const Scene& scene) override;
+  void render(Film& film, RenderControl& control) override;
+  int default_spp() const override { return 16; }
+
+  // The parts of the radiance along a camera ray (tests compare them with other algorithms).
+  struct Parts {
+    Color emitted{0.0}, direct{0.0}, caustic{0.0}, indirect{0.0};
+    Color sum() const { return emitted + direct + caustic + indirect; }
+  };
+  Parts radiance(const Ray& ray, Pcg32& rng, uint64_t* rays) const;
+  const PhotonMaps& maps() const { return maps_; }
+  const EstimateOptions& estimate_options() const { return estimate_; }
+
+ private:
+  Color gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays) const;
+  Color global_radiance(const Hit& hit, const Vec3& wo, const Bsdf& bsdf) const;
+
+  const Scene* scene_ = nullptr;
+  std::unique_ptr<Accel> accel_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<LightSampler> lights_;
+  PhotonMaps maps_;
+  PhotonMap irradiance_;  // Christensen's precomputed irradiance: power holds E
+  EstimateOptions estimate_;
+  int max_depth_ = 16;
+  int gather_rays_ = 16;
+  bool direct_visualisation_ = false;
+  bool irradiance_cache_ = true;
+};
+
+}  // namespace candela

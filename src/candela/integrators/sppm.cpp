@@ -1,0 +1,161 @@
+#include "candela/integrators/sppm.h"
+
+#include <limits>
+
+#include "candela/core/error.h"
+#include "candela/core/log.h"
+#include "candela/core/parallel.h"
+#include "candela/photon/photon_tracer.h"
+#include "candela/photon/point_grid.h"
+#include "candela/render/render_loop.h"
+
+namespace candela {
+
+std::vector<SettingSpec> sppm_settings_schema() {
+  return {
+      number_setting("photons", 100000, 1, 1e9, "photons emitted per pass", true),
+      number_setting("radius", 0, 0, kInfinity,
+                     "initial gathering radius in scene units; 0: 1 % of the scene's "
+                     "bounding-sphere radius"),
+      number_setting("alpha", 2.0 / 3.0, 1e-3, 1,
+                     "fraction of a pass's photons kept by the radius reduction (Hachisuka & "
+                     "Jensen 2009): smaller shrinks the radius faster"),
+  };
+}
+
+void SppmIntegrator::prepare(const Scene& scene) {
+  scene_ = &scene;
+  accel_ = std::make_unique<Accel>(scene);
+  camera_ = std::make_unique<Camera>(scene.camera);
+  lights_ = std::make_unique<LightSampler>(scene, accel_->bounds());
+  const int max_depth = scene.render.max_depth.value_or(16);
+  max_depth_ = max_depth < 0 ? std::numeric_limits<int>::max() : max_depth;
+  photons_per_pass_ = static_cast<uint64_t>(setting_number(scene, "sppm", "photons"));
+  alpha_ = setting_number(scene, "sppm", "alpha");
+  initial_radius_ = setting_number(scene, "sppm", "radius");
+  if (initial_radius_ == 0.0) {
+    const Bounds3& b = accel_->bounds();
+    const double r = b.empty() ? 1.0 : 0.5 * glm::length(b.hi - b.lo);
+    initial_radius_ = 0.01 * (r > 0.0 && std::isfinite(r) ? r : 1.0);
+  }
+  if (lights_->empty()) log_warning("sppm: the scene has no lights; the image will be black");
+}
+
+double SppmIntegrator::radius(int x, int y) const {
+  return pixels_[static_cast<size_t>(y) * width_ + x].radius;
+}
+
+void SppmIntegrator::camera_pass(int pass, RenderControl& control) {
+  const uint64_t seed = scene_->render.seed;
+  const int rows = (height_ + kTileSize - 1) / kTileSize;
+  parallel_for(rows, [&](int row) {
+    uint64_t rays = 0;
+    for (int y = row * kTileSize; y < std::min(height_, (row + 1) * kTileSize); ++y)
+      for (int x = 0; x < width_; ++x) {
+        PixelState& px = pixels_[static_cast<size_t>(y) * width_ + x];
+        Pcg32 rng;
+        const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width_, pass, &rng);
+        Color L(0.0);
+        px.vp = trace_to_visible_point(*scene_, *accel_, *lights_, ray, rng, max_depth_, &L, &rays);
+        if (px.vp && max_depth_ >= 1)
+          L += px.vp->beta * direct_lighting(*scene_, *accel_, *lights_, *px.vp, rng, &rays);
+        if (is_finite(L)) px.direct += L;
+      }
+    control.rays_traced += rays;
+  });
+}
+
+void SppmIntegrator::photon_pass(int pass, RenderControl& control) {
+  // The visible points of this pass, each with its pixel's current radius.
+  const size_t n = pixels_.size();
+  std::vector<Vec3> centers(n);
+  std::vector<double> radii(n, 0.0);
+  for (size_t i = 0; i < n; ++i)
+    if (pixels_[i].vp && !is_black(pixels_[i].vp->beta)) {
+      centers[i] = pixels_[i].vp->hit.p;
+      radii[i] = pixels_[i].radius;
+    }
+  const PointGrid grid(centers, radii);
+  if (grid.empty()) return;
+  // Photons in fixed chunks, each recording (pixel, f Phi) pairs; reduced in chunk order, so the
+  // image does not depend on the schedule.
+  struct Contribution {
+    uint32_t pixel;
+    Color phi;
+  };
+  constexpr uint64_t kChunk = 4096;
+  const uint64_t chunks = (photons_per_pass_ + kChunk - 1) / kChunk;
+  std::vector<std::vector<Contribution>> parts(chunks);
+  const PhotonContext context{*scene_, *accel_, *lights_};
+  const uint64_t seed = hash_combine(scene_->render.seed, 0x5bb0000 + static_cast<uint64_t>(pass));
+  parallel_for(static_cast<int>(chunks), [&](int chunk) {
+    const uint64_t begin = static_cast<uint64_t>(chunk) * kChunk;
+    const uint64_t end = std::min(photons_per_pass_, begin + kChunk);
+    std::vector<Contribution>& out = parts[chunk];
+    uint64_t rays = 0;
+    for (uint64_t i = begin; i < end; ++i) {
+      Pcg32 rng(hash_combine(seed, i), seed);
+      trace_photon_path(context, rng, max_depth_, [&](const PhotonEvent& e) {
+        ++rays;
+        // The first hit is direct light, which the camera pass samples; delta surfaces hold no
+        // visible points.
+        if (e.depth == 0 || e.bsdf.is_delta_only()) return true;
+        for (const uint32_t k : grid.candidates(e.hit.p)) {
+          const PixelState& px = pixels_[k];
+          const Vec3 d = px.vp->hit.p - e.hit.p;
+          if (glm::dot(d, d) >= px.radius * px.radius) continue;
+          if (glm::dot(px.vp->n_side, e.n_side) < normal_cos_) continue;
+          const Color f = px.vp->bsdf->eval(px.vp->wo, e.wi);
+          if (!is_black(f)) out.push_back({k, f * e.power});
+        }
+        return true;
+      });
+    }
+    control.rays_traced += rays;
+  });
+  for (const auto& part : parts)
+    for (const Contribution& c : part) {
+      pixels_[c.pixel].phi += c.phi;
+      ++pixels_[c.pixel].m;
+    }
+}
+
+void SppmIntegrator::render(Film& film, RenderControl& control) {
+  if (film.total_samples() != 0)
+    throw InputError("sppm cannot continue a film that already has samples");
+  width_ = film.width();
+  height_ = film.height();
+  pixels_.assign(static_cast<size_t>(width_) * height_, PixelState{});
+  for (PixelState& p : pixels_) p.radius = initial_radius_;
+  photons_emitted_ = 0;
+  control.samples_total = static_cast<uint64_t>(control.spp) * pixels_.size();
+  for (int pass = 0; pass < control.spp; ++pass) {
+    if (control.cancel || (pass > 0 && control.out_of_time())) break;
+    camera_pass(pass, control);
+    if (control.cancel) break;  // the pass is not finished: the film keeps the previous one
+    photon_pass(pass, control);
+    if (control.cancel) break;
+    photons_emitted_ += photons_per_pass_;
+    // The progressive radiance estimate (Hachisuka & Jensen 2009 eq. 9-11), then the image.
+    const double inv_emitted = 1.0 / static_cast<double>(photons_emitted_);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        PixelState& p = pixels_[static_cast<size_t>(y) * width_ + x];
+        if (p.m > 0) {
+          const double n_new = p.n + alpha_ * p.m;
+          const double r_new = p.radius * std::sqrt(n_new / (p.n + p.m));
+          p.tau = (p.tau + p.vp->beta * p.phi) * ((r_new * r_new) / (p.radius * p.radius));
+          p.n = n_new;
+          p.radius = r_new;
+        }
+        p.phi = Color(0.0);
+        p.m = 0;
+        const Color L = p.direct / static_cast<double>(pass + 1) +
+                        p.tau * (inv_emitted / (kPi * p.radius * p.radius));
+        film.set_pixel(x, y, is_finite(L) ? L : Color(0.0), static_cast<uint32_t>(pass + 1));
+      }
+    control.samples_done += pixels_.size();
+  }
+}
+
+}  // namespace candela

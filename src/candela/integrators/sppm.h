@@ -1,0 +1,67 @@
+// `sppm`: stochastic progressive photon mapping (Hachisuka & Jensen 2009; pbrt 3e section 16.2).
+// Every pass traces one camera ray per pixel through specular surfaces to a visible point
+// (emission on the way and direct light there by light sampling are averaged over passes), then
+// `photons` photons; each photon hit after the first (the direct light is the light sampling's)
+// adds f(wo, wi) Phi_p to the visible points within their radius R. Per pixel, with M photons
+// this pass (progressive radiance estimate, Hachisuka & Jensen 2009 eq. 9-11):
+//   N' = N + alpha M,  R' = R sqrt(N' / (N + M)),  tau' = (tau + beta Phi) R'^2 / R^2,
+// and the image is L = L_direct + tau / (N_emitted pi R^2), N_emitted the photons of all passes.
+// R -> 0 and N -> infinity together, so the estimate is consistent: its error goes to zero with
+// passes (alpha = 2/3 by default, the rate analysed by Knaus & Zwicker 2011).
+//
+// Settings (render.sppm): photons (per pass), radius (initial; 0: 1 % of the scene's
+// bounding-sphere radius), alpha. render.spp is the number of passes; --time runs passes until
+// the time is used. Not resumable: the per-pixel statistics are not in checkpoints.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "candela/camera/camera.h"
+#include "candela/geometry/accel.h"
+#include "candela/integrators/integrator.h"
+#include "candela/lights/light_sampler.h"
+#include "candela/photon/eye_path.h"
+
+namespace candela {
+
+std::vector<SettingSpec> sppm_settings_schema();
+
+class SppmIntegrator : public Integrator {
+ public:
+  void prepare(const Scene& scene) override;
+  void render(Film& film, RenderControl& control) override;
+  int default_spp() const override { return 64; }
+
+  // After render(): the radius of pixel (x, y) and the photons emitted over all passes.
+  double radius(int x, int y) const;
+  uint64_t photons_emitted() const { return photons_emitted_; }
+
+ private:
+  struct PixelState {
+    Color direct{0.0};  // sum over passes of emission + direct light at the visible point
+    double radius = 0.0;
+    double n = 0.0;
+    Color tau{0.0};
+    Color phi{0.0};  // this pass
+    uint32_t m = 0;  // this pass
+    std::optional<VisiblePoint> vp;
+  };
+  void camera_pass(int pass, RenderControl& control);
+  void photon_pass(int pass, RenderControl& control);
+
+  const Scene* scene_ = nullptr;
+  std::unique_ptr<Accel> accel_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<LightSampler> lights_;
+  int max_depth_ = 16;
+  uint64_t photons_per_pass_ = 100000;
+  double initial_radius_ = 0.0;
+  double alpha_ = 2.0 / 3.0;
+  double normal_cos_ = 0.9;
+  int width_ = 0, height_ = 0;
+  std::vector<PixelState> pixels_;
+  uint64_t photons_emitted_ = 0;
+};
+
+}  // namespace candela

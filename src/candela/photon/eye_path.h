@@ -1,0 +1,37 @@
+// The eye side shared by `photon` and `sppm` (Jensen 2001 section 9.1; Hachisuka & Jensen 2009
+// section 4.1): a camera ray followed through delta (specular) bounces, L S* E, to the first
+// non-specular surface, where the photon maps take over; and direct lighting there by one light
+// sample (next-event estimation, pbrt 4e section 13.4).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+
+#include "candela/core/rng.h"
+#include "candela/geometry/accel.h"
+#include "candela/lights/light_sampler.h"
+#include "candela/materials/bsdf.h"
+
+namespace candela {
+
+struct VisiblePoint {
+  Hit hit;
+  Vec3 wo{0.0};      // unit, towards the eye
+  Vec3 n_side{0.0};  // unit geometric normal on the side of wo
+  Color beta{0.0};   // throughput of the specular chain from the eye
+  std::optional<Bsdf> bsdf;
+};
+
+// Follows `ray` through at most max_depth delta bounces; adds beta L_e of every emitter and
+// environment seen on the way to *L (each is reached through delta events only, so all of it
+// counts). Returns the first vertex with a non-delta BSDF, or nullopt.
+std::optional<VisiblePoint> trace_to_visible_point(const Scene& scene, const Accel& accel,
+                                                   const LightSampler& lights, Ray ray, Pcg32& rng,
+                                                   int max_depth, Color* L, uint64_t* rays);
+
+// Reflected direct radiance at v towards v.wo from one light picked by power: f L_i |cos| / pdf
+// when the shadow ray is clear (without beta).
+Color direct_lighting(const Scene& scene, const Accel& accel, const LightSampler& lights,
+                      const VisiblePoint& v, Pcg32& rng, uint64_t* rays);
+
+}  // namespace candela

@@ -1,0 +1,88 @@
+#include "candela/photon/photon_tracer.h"
+
+#include <chrono>
+
+#include "candela/core/parallel.h"
+
+namespace candela {
+
+namespace {
+
+constexpr uint64_t kChunk = 8192;  // photons per task
+
+// Traces `count` photons in chunks; store(event, out) records photons of one path into out and
+// says whether the path continues. The chunks are concatenated in order, so the map does not
+// depend on the schedule. Returns the number of photons emitted (all of them unless cancelled).
+template <class Store>
+uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uint64_t seed,
+                      const std::atomic<bool>* cancel, std::vector<Photon>* photons, Store store) {
+  const uint64_t chunks = (count + kChunk - 1) / kChunk;
+  std::vector<std::vector<Photon>> parts(chunks);
+  std::vector<uint64_t> emitted(chunks, 0);
+  parallel_for(static_cast<int>(chunks), [&](int chunk) {
+    if (cancel && cancel->load()) return;
+    const uint64_t begin = static_cast<uint64_t>(chunk) * kChunk;
+    const uint64_t end = std::min(count, begin + kChunk);
+    std::vector<Photon>& out = parts[chunk];
+    for (uint64_t i = begin; i < end; ++i) {
+      Pcg32 rng(hash_combine(seed, i), seed);
+      trace_photon_path(c, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); });
+    }
+    emitted[chunk] = end - begin;
+  });
+  uint64_t total = 0, n = 0;
+  for (uint64_t k = 0; k < chunks; ++k) {
+    total += emitted[k];
+    n += parts[k].size();
+  }
+  photons->reserve(n);
+  for (auto& part : parts) photons->insert(photons->end(), part.begin(), part.end());
+  return total;
+}
+
+Photon make_photon(const PhotonEvent& e) {
+  return Photon{glm::vec3(e.hit.p), glm::vec3(e.wi), glm::vec3(e.n_side), glm::vec3(e.power)};
+}
+
+// Divides every photon's power by the number emitted: each emission sample carries the total
+// flux, so the map's photons sum to the stored share of it.
+void normalise(std::vector<Photon>* photons, uint64_t emitted) {
+  if (emitted == 0) return;
+  const float s = static_cast<float>(1.0 / static_cast<double>(emitted));
+  for (Photon& p : *photons) p.power *= s;
+}
+
+}  // namespace
+
+PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
+                             const std::atomic<bool>* cancel) {
+  PhotonMaps maps;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Photon> global, caustic;
+  maps.global_emitted =
+      trace_chunks(c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), cancel, &global,
+                   [](const PhotonEvent& e, std::vector<Photon>& out) {
+                     if (!e.bsdf.is_delta_only()) out.push_back(make_photon(e));
+                     return true;
+                   });
+  // Caustic photons end at the first non-specular surface (stored there if they came through
+  // one or more specular bounces).
+  maps.caustic_emitted =
+      trace_chunks(c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), cancel, &caustic,
+                   [](const PhotonEvent& e, std::vector<Photon>& out) {
+                     if (e.bsdf.is_delta_only()) return true;
+                     if (e.caustic) out.push_back(make_photon(e));
+                     return false;
+                   });
+  normalise(&global, maps.global_emitted);
+  normalise(&caustic, maps.caustic_emitted);
+  const auto t1 = std::chrono::steady_clock::now();
+  maps.global = PhotonMap(std::move(global));
+  maps.caustic = PhotonMap(std::move(caustic));
+  const auto t2 = std::chrono::steady_clock::now();
+  maps.trace_s = std::chrono::duration<double>(t1 - t0).count();
+  maps.build_s = std::chrono::duration<double>(t2 - t1).count();
+  return maps;
+}
+
+}  // namespace candela

@@ -1,0 +1,100 @@
+// Photon tracing (Jensen 2001, chapter 5; the seed chapter section 6.5.4): photons leave the
+// lights in proportion to their power (LightSampler::sample_emission), travel L (S|D)* and are
+// recorded where they meet a non-specular surface. At every hit the BSDF is sampled for the next
+// direction; the photon survives with probability p = min(1, max channel of f |cos| / pdf) and its
+// power is multiplied by (f |cos| / pdf) / p, Jensen's Russian roulette (section 5.2.2): a grey
+// diffuse surface of albedo rho keeps the photon's power unchanged and absorbs a fraction 1 - rho
+// of the photons. Transmission keeps the flux (no 1/eta^2, which scales radiance, pbrt 4e
+// section 9.5.2: the adjoint BSDF), and Beer-Lambert absorption applies inside dielectrics.
+#pragma once
+
+#include <atomic>
+#include <cstdint>
+#include <optional>
+
+#include "candela/core/rng.h"
+#include "candela/geometry/accel.h"
+#include "candela/lights/light_sampler.h"
+#include "candela/materials/bsdf.h"
+#include "candela/photon/photon_map.h"
+
+namespace candela {
+
+struct PhotonContext {
+  const Scene& scene;
+  const Accel& accel;
+  const LightSampler& lights;
+};
+
+// One surface event of a photon path, as a visitor sees it.
+struct PhotonEvent {
+  const Hit& hit;
+  const Bsdf& bsdf;
+  Vec3 wi;       // unit, towards where the photon came from
+  Vec3 n_side;   // unit geometric normal on the side the photon arrived on
+  Color power;   // flux (W) of the emitted sample's path, before this event's scattering
+  int depth;     // 0: the first surface the photon meets after leaving the light
+  bool caustic;  // every earlier event was a delta (specular) bounce, and there was one: L S+
+};
+
+// Traces one photon: calls visit(event) at every surface hit (delta or not) and continues by
+// BSDF sampling with Russian roulette while visit returns true, for at most max_depth bounces.
+// Returns false if the light sampled nothing (the photon still counts as emitted).
+template <class Visit>
+bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&& visit) {
+  const double u_pick = rng.next_float01();
+  const Vec2 u_pos(rng.next_float01(), rng.next_float01());
+  const Vec2 u_dir(rng.next_float01(), rng.next_float01());
+  const std::optional<EmissionSample> e = c.lights.sample_emission(u_pick, u_pos, u_dir);
+  if (!e) return false;
+  Ray ray = e->ray;
+  Color power = e->flux;
+  bool caustic = false;
+  for (int depth = 0;; ++depth) {
+    const std::optional<Hit> hit = c.accel.intersect(ray);
+    if (!hit) break;
+    const Material& material = c.scene.materials[hit->material];
+    if (depth == 0) power *= photon_attenuation(*e, hit->t);
+    power *= segment_transmittance(material, hit->front_face, hit->t);
+    if (is_black(power)) break;
+    const Vec3 wi = -ray.direction;
+    const Vec3 n_side = hit->front_face ? hit->n_geo : -hit->n_geo;
+    const Bsdf bsdf(material, c.scene, hit->uv, hit->n_shading, hit->front_face);
+    if (bsdf.is_black()) break;
+    if (!visit(PhotonEvent{*hit, bsdf, wi, n_side, power, depth, caustic})) break;
+    if (depth >= max_depth) break;
+    const double u_lobe = rng.next_float01();
+    const Vec2 u(rng.next_float01(), rng.next_float01());
+    const std::optional<BsdfSample> bs = bsdf.sample(wi, u_lobe, u);
+    if (!bs || bs->pdf <= 0.0 || is_black(bs->f)) break;
+    Color weight = bs->f * (std::abs(glm::dot(bs->wi, hit->n_shading)) / bs->pdf);
+    if (bs->is_transmission()) weight *= bs->eta * bs->eta;  // flux, not radiance
+    const double survive = std::min(1.0, std::max(weight.r, std::max(weight.g, weight.b)));
+    if (!(survive > 0.0) || rng.next_float01() >= survive) break;
+    power *= weight / survive;
+    caustic = bs->is_delta() && (depth == 0 || caustic);
+    ray = spawn_ray(hit->p, hit->n_geo, bs->wi);
+  }
+  return true;
+}
+
+struct PhotonMapOptions {
+  uint64_t global_photons = 200000;   // emitted for the global map
+  uint64_t caustic_photons = 200000;  // emitted for the caustic map (0: none)
+  int max_depth = 16;                 // bounces
+  uint64_t seed = 0;
+};
+
+struct PhotonMaps {
+  PhotonMap global;   // L (S|D)* D: every non-specular hit, each photon's power / global emitted
+  PhotonMap caustic;  // L S+ D: the first non-specular hit after one or more specular bounces
+  uint64_t global_emitted = 0, caustic_emitted = 0;
+  double trace_s = 0.0, build_s = 0.0;
+};
+
+// Traces both maps in parallel, deterministically for a seed (photon i draws from its own PCG
+// stream), and builds their kd-trees. Stops early, with the photons traced so far, if *cancel.
+PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& options,
+                             const std::atomic<bool>* cancel = nullptr);
+
+}  // namespace candela

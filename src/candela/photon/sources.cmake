@@ -1,0 +1,7 @@
+list(APPEND CANDELA_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/photon_map.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/density_estimate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/photon_tracer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/eye_path.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/point_grid.cpp
+)

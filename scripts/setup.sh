@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 packages=(
   build-essential cmake ninja-build pkg-config git
   libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev
-  libopenexr-dev libstb-dev libtinyobjloader-dev
+  libopenexr-dev libstb-dev libtinyobjloader-dev libnanoflann-dev
   libgtest-dev libgmock-dev libbenchmark-dev
 )
 missing=()

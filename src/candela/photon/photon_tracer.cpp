@@ -15,7 +15,8 @@ constexpr uint64_t kChunk = 8192;  // photons per task
 // depend on the schedule. Returns the number of photons emitted (all of them unless cancelled).
 template <class Store>
 uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uint64_t seed,
-                      const std::atomic<bool>* cancel, std::vector<Photon>* photons, Store store) {
+                      const lpe::Automaton* automaton, const std::atomic<bool>* cancel,
+                      std::vector<Photon>* photons, Store store) {
   const uint64_t chunks = (count + kChunk - 1) / kChunk;
   std::vector<std::vector<Photon>> parts(chunks);
   std::vector<uint64_t> emitted(chunks, 0);
@@ -26,7 +27,8 @@ uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uin
     std::vector<Photon>& out = parts[chunk];
     for (uint64_t i = begin; i < end; ++i) {
       Pcg32 rng(hash_combine(seed, i), seed);
-      trace_photon_path(c, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); });
+      trace_photon_path(
+          c, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); }, automaton);
     }
     emitted[chunk] = end - begin;
   });
@@ -41,7 +43,8 @@ uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uin
 }
 
 Photon make_photon(const PhotonEvent& e) {
-  return Photon{glm::vec3(e.hit.p), glm::vec3(e.wi), glm::vec3(e.n_side), glm::vec3(e.power)};
+  return Photon{glm::vec3(e.hit.p), glm::vec3(e.wi), glm::vec3(e.n_side), glm::vec3(e.power),
+                e.state};
 }
 
 // Divides every photon's power by the number emitted: each emission sample carries the total
@@ -54,22 +57,40 @@ void normalise(std::vector<Photon>* photons, uint64_t emitted) {
 
 }  // namespace
 
+lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, double u,
+                        Color* weight) {
+  if (s.is_delta()) return lpe::Event::kSpecular;
+  const uint8_t both = kBsdfDiffuse | kBsdfGlossy;
+  if ((bsdf.flags() & both) != both)
+    return (s.flags & kBsdfDiffuse) ? lpe::Event::kDiffuse : lpe::Event::kGlossy;
+  const BsdfLobes lobes = bsdf.eval_lobes(wo, s.wi);
+  const Color f = lobes.sum();
+  const double total = luminance(f);
+  if (!(total > 0.0)) return (s.flags & kBsdfDiffuse) ? lpe::Event::kDiffuse : lpe::Event::kGlossy;
+  const double q_diffuse = luminance(lobes.diffuse) / total;
+  const bool diffuse = u < q_diffuse;
+  const Color& part = diffuse ? lobes.diffuse : lobes.glossy;
+  const double q = diffuse ? q_diffuse : 1.0 - q_diffuse;
+  for (int c = 0; c < 3; ++c) (*weight)[c] *= f[c] > 0.0 ? part[c] / (q * f[c]) : 0.0;
+  return diffuse ? lpe::Event::kDiffuse : lpe::Event::kGlossy;
+}
+
 PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
                              const std::atomic<bool>* cancel) {
   PhotonMaps maps;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Photon> global, caustic;
   maps.global_emitted =
-      trace_chunks(c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), cancel, &global,
-                   [](const PhotonEvent& e, std::vector<Photon>& out) {
+      trace_chunks(c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton,
+                   cancel, &global, [](const PhotonEvent& e, std::vector<Photon>& out) {
                      if (!e.bsdf.is_delta_only()) out.push_back(make_photon(e));
                      return true;
                    });
   // Caustic photons end at the first non-specular surface (stored there if they came through
   // one or more specular bounces).
   maps.caustic_emitted =
-      trace_chunks(c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), cancel, &caustic,
-                   [](const PhotonEvent& e, std::vector<Photon>& out) {
+      trace_chunks(c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), o.automaton,
+                   cancel, &caustic, [](const PhotonEvent& e, std::vector<Photon>& out) {
                      if (e.bsdf.is_delta_only()) return true;
                      if (e.caustic) out.push_back(make_photon(e));
                      return false;

@@ -15,6 +15,7 @@
 #include "candela/core/rng.h"
 #include "candela/geometry/accel.h"
 #include "candela/lights/light_sampler.h"
+#include "candela/lpe/lpe.h"
 #include "candela/materials/bsdf.h"
 #include "candela/photon/photon_map.h"
 
@@ -35,13 +36,24 @@ struct PhotonEvent {
   Color power;   // flux (W) of the emitted sample's path, before this event's scattering
   int depth;     // 0: the first surface the photon meets after leaving the light
   bool caustic;  // every earlier event was a delta (specular) bounce, and there was one: L S+
+  lpe::Automaton::State state;  // with light path expressions: after L and the earlier events
 };
+
+// The event of a sampled bounce for light path expressions: S for a delta lobe, else D or G. A
+// BSDF with both a diffuse and a glossy lobe labels the bounce D with probability
+// q = lum(f_D) / lum(f_D + f_G), else G, and multiplies *weight by f_label / (q f) per channel, so
+// that each label's photons carry exactly its lobe's share on average (the beauty image, the sum
+// over labels, is unchanged in expectation).
+lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, double u,
+                        Color* weight);
 
 // Traces one photon: calls visit(event) at every surface hit (delta or not) and continues by
 // BSDF sampling with Russian roulette while visit returns true, for at most max_depth bounces.
+// With an automaton (direction kLightToEye) the events label each PhotonEvent::state.
 // Returns false if the light sampled nothing (the photon still counts as emitted).
 template <class Visit>
-bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&& visit) {
+bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&& visit,
+                       const lpe::Automaton* automaton = nullptr) {
   const double u_pick = rng.next_float01();
   const Vec2 u_pos(rng.next_float01(), rng.next_float01());
   const Vec2 u_dir(rng.next_float01(), rng.next_float01());
@@ -50,6 +62,8 @@ bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&
   Ray ray = e->ray;
   Color power = e->flux;
   bool caustic = false;
+  lpe::Automaton::State state =
+      automaton ? automaton->step(automaton->start(), lpe::Event::kLight) : 0;
   for (int depth = 0;; ++depth) {
     const std::optional<Hit> hit = c.accel.intersect(ray);
     if (!hit) break;
@@ -61,7 +75,7 @@ bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&
     const Vec3 n_side = hit->front_face ? hit->n_geo : -hit->n_geo;
     const Bsdf bsdf(material, c.scene, hit->uv, hit->n_shading, hit->front_face);
     if (bsdf.is_black()) break;
-    if (!visit(PhotonEvent{*hit, bsdf, wi, n_side, power, depth, caustic})) break;
+    if (!visit(PhotonEvent{*hit, bsdf, wi, n_side, power, depth, caustic, state})) break;
     if (depth >= max_depth) break;
     const double u_lobe = rng.next_float01();
     const Vec2 u(rng.next_float01(), rng.next_float01());
@@ -69,6 +83,8 @@ bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&
     if (!bs || bs->pdf <= 0.0 || is_black(bs->f)) break;
     Color weight = bs->f * (std::abs(glm::dot(bs->wi, hit->n_shading)) / bs->pdf);
     if (bs->is_transmission()) weight *= bs->eta * bs->eta;  // flux, not radiance
+    if (automaton)
+      state = automaton->step(state, label_bounce(bsdf, wi, *bs, rng.next_float01(), &weight));
     const double survive = std::min(1.0, std::max(weight.r, std::max(weight.g, weight.b)));
     if (!(survive > 0.0) || rng.next_float01() >= survive) break;
     power *= weight / survive;
@@ -83,6 +99,7 @@ struct PhotonMapOptions {
   uint64_t caustic_photons = 200000;  // emitted for the caustic map (0: none)
   int max_depth = 16;                 // bounces
   uint64_t seed = 0;
+  const lpe::Automaton* automaton = nullptr;  // light-to-eye; labels Photon::state
 };
 
 struct PhotonMaps {

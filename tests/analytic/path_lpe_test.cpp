@@ -9,9 +9,8 @@
 #include <cmath>
 
 #include "candela/core/error.h"
-#include "candela/render/render_job.h"
-#include "candela/scene/scene_json.h"
 #include "film_stats.h"
+#include "lpe_render.h"
 
 namespace candela {
 namespace {
@@ -19,23 +18,12 @@ namespace {
 using test::region_estimate;
 using test::RegionEstimate;
 
-struct Rendered {
-  std::unique_ptr<Scene> scene;
-  RenderResult result;
-  const Film& film() const { return *result.film; }
-};
+using test::Rendered;
 
 Rendered render(const std::string& json, const std::string& integrator, const std::string& paths,
                 const std::vector<std::pair<std::string, std::string>>& layers = {},
                 const std::vector<std::string>& sets = {}) {
-  auto scene = std::make_unique<Scene>(load_scene_from_string(json, "lpe.json"));
-  scene->render.integrator = integrator;
-  scene->render.paths = paths;
-  scene->render.lpe_layers = layers;
-  for (const std::string& s : sets) apply_setting_override(*scene, s);
-  RenderControl control;
-  RenderResult result = render_scene(*scene, control);
-  return Rendered{std::move(scene), std::move(result)};
+  return test::render_lpe(json, integrator, paths, layers, sets);
 }
 
 // Glossy, diffuse and delta materials, an area light, a point light and an environment.

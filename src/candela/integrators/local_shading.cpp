@@ -45,7 +45,7 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
                               const LocalLight& light, const Hit& hit, const Vec3& n,
                               const Vec3& n_toward_eye, const Vec3& wo, const Vec3& v,
                               int record_id, uint64_t* rays_traced,
-                              std::vector<ShadowRayRecord>* shadow_log) const {
+                              std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms) const {
   const LightGeometry g = light_geometry(light, hit.p);
   if (g.attenuation * g.spot == 0.0) return Color(0.0);
   bool lit = true;
@@ -59,17 +59,30 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
       shadow_log->push_back(
           ShadowRayRecord{record_id, directional ? hit.p + g.to_light : light.position, !lit});
   }
-  if (settings_.model == LocalSettings::Model::kOpenGL)
+  if (settings_.model == LocalSettings::Model::kOpenGL) {
+    if (terms) {
+      const OpenGLLightParts p = opengl_light_parts(k, light, g, n, v, lit);
+      terms->diffuse += p.scale * (p.ambient + p.diffuse);
+      terms->glossy += p.scale * p.specular;
+    }
     return opengl_light_term(k, light, g, n, v, lit);
+  }
   const double cos_i = glm::dot(n, g.to_light);
   if (!lit || cos_i <= 0.0) return Color(0.0);
   // L_o = f_r E with E = I f(d) spot cos(theta_i).
+  const Color e = light.diffuse * (g.attenuation * g.spot * cos_i);
+  if (terms) {
+    const BsdfLobes lobes = eval_brdf_lobes(material, scene_, hit.uv, wo, g.to_light, n);
+    terms->diffuse += lobes.diffuse * e;
+    terms->glossy += lobes.glossy * e;
+  }
   return eval_brdf(material, scene_, hit.uv, wo, g.to_light, n) * light.diffuse *
          (g.attenuation * g.spot * cos_i);
 }
 
 Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
-                         std::vector<ShadowRayRecord>* shadow_log, bool secondary) const {
+                         std::vector<ShadowRayRecord>* shadow_log, bool secondary,
+                         LocalTerms* terms) const {
   const Material& material = scene_.materials[hit.material];
   const bool brdf = settings_.model == LocalSettings::Model::kBrdf;
   const Vec3 n = facing_normal(hit);
@@ -80,6 +93,11 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
                                                   : camera_.infinite_viewer_direction();
   const OpenGLCoefficients k = opengl_coefficients(material, scene_, hit.uv, hit.front_face);
   Color c = brdf ? k.emission : opengl_base_term(k, scene_.ambient);
+  if (terms) {
+    *terms = LocalTerms{};
+    terms->emission = k.emission;
+    if (!brdf) terms->diffuse = k.ambient * scene_.ambient;
+  }
   // A surface with no local response (a mirror or glass: k_a = k_d = k_s = 0, or a delta BRDF)
   // needs no light terms and no shadow rays.
   const bool responds = brdf
@@ -91,7 +109,7 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
     // flat emitter cannot; DESIGN.md section 3).
     if (lights_[i].emitter_shape == hit.shape) continue;
     c += light_term(material, k, lights_[i], hit, n, n_toward_eye, wo, v, static_cast<int>(i),
-                    rays_traced, shadow_log);
+                    rays_traced, shadow_log, terms);
   }
   for (size_t e = 0; e < emitters_.size(); ++e) {
     const Emitter& emitter = emitters_[e];
@@ -107,7 +125,7 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
       const LocalLight l = spot_emitter(
           y.p, facing ? y.n : -y.n, emitter.radiance * (emitter.area / n_samples), emitter.shape);
       c += light_term(material, k, l, hit, n, n_toward_eye, wo, v, -1 - static_cast<int>(e),
-                      rays_traced, shadow_log);
+                      rays_traced, shadow_log, terms);
     }
   }
   return c;

@@ -40,6 +40,15 @@ struct ShadowRayRecord {
   bool blocked = false;
 };
 
+// The local term by the light path event it stands for (docs/LPE.md, "whitted"): emission e_cm
+// is light seen at the point (L), the diffuse parts are a D event before the light (the opengl
+// model's ambient terms included: the seed's stand-in for diffuse interreflection), the
+// highlight is a G event (Phong's or GGX's glossy lobe; counted as S by an expression without
+// G). shade() is their sum up to rounding.
+struct LocalTerms {
+  Color emission{0.0}, diffuse{0.0}, glossy{0.0};
+};
+
 class LocalShader {
  public:
   LocalShader(const Scene& scene, const Accel& accel, const Camera& camera,
@@ -50,8 +59,10 @@ class LocalShader {
   // `shadow_log` is given, records each of them.
   // `secondary`: the ray is a reflected or refracted one, whose viewer is along the ray
   // (Whitted 1980), not the eye.
+  // With `terms` non-null the same term is also returned split by event into *terms.
   Color shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
-              std::vector<ShadowRayRecord>* shadow_log = nullptr, bool secondary = false) const;
+              std::vector<ShadowRayRecord>* shadow_log = nullptr, bool secondary = false,
+              LocalTerms* terms = nullptr) const;
 
   // The normal on the side the ray arrived from, as the local term uses it (two-sided lighting).
   Vec3 facing_normal(const Hit& hit) const;
@@ -64,7 +75,7 @@ class LocalShader {
   Color light_term(const Material& material, const OpenGLCoefficients& k, const LocalLight& light,
                    const Hit& hit, const Vec3& n, const Vec3& n_toward_eye, const Vec3& wo,
                    const Vec3& v, int record_id, uint64_t* rays_traced,
-                   std::vector<ShadowRayRecord>* shadow_log) const;
+                   std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms) const;
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;

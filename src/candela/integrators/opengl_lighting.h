@@ -28,6 +28,16 @@ LightGeometry light_geometry(const LocalLight& light, const Vec3& p);
 Color opengl_light_term(const OpenGLCoefficients& k, const LocalLight& light,
                         const LightGeometry& g, const Vec3& n, const Vec3& v, bool lit);
 
+// The same term by part, for light path expressions (docs/LPE.md, "whitted"): the ambient,
+// diffuse and specular products before the factor att spot. opengl_light_term is
+// scale (ambient + diffuse + specular), summed in that order.
+struct OpenGLLightParts {
+  Color ambient{0.0}, diffuse{0.0}, specular{0.0};
+  double scale = 0.0;  // att spot
+};
+OpenGLLightParts opengl_light_parts(const OpenGLCoefficients& k, const LocalLight& light,
+                                    const LightGeometry& g, const Vec3& n, const Vec3& v, bool lit);
+
 // The whole equation without the light terms: e_cm + a_cm a_cs.
 inline Color opengl_base_term(const OpenGLCoefficients& k, const Color& global_ambient) {
   return k.emission + k.ambient * global_ambient;

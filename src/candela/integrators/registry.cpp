@@ -18,7 +18,7 @@ const std::vector<IntegratorInfo>& integrator_registry() {
       {"whitted",
        "Whitted recursive ray tracing: local term + k_r reflected + k_t refracted, shadow rays "
        "(seed chapter 6.4.2)",
-       whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true},
+       whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true, true},
       {"path",
        "Monte Carlo path tracing of the rendering equation: next-event estimation with MIS, "
        "Russian roulette (seed chapter 6.2, 6.4.1)",

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <array>
 #include <cmath>
 
 #include "candela/core/overloaded.h"
@@ -81,11 +82,14 @@ void WhittedIntegrator::prepare(const Scene& scene) {
   if (max_depth_ < 0) max_depth_ = 1 << 20;  // -1: unbounded (min_weight still terminates)
   min_weight_ = setting_number(scene, "whitted", "min_weight");
   spp_ = scene.render.spp.value_or(1);
+  lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
 }
 
 Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
                                const Color& weight, uint32_t pattern, uint64_t* rays_traced,
-                               RayTreeNode* node) const {
+                               RayTreeNode* node, const LpeCursor* lpe) const {
+  using lpe::Event;
+  const lpe::Automaton* automaton = lpe ? lpe_.automaton.get() : nullptr;
   ++*rays_traced;
   const std::optional<Hit> hit = accel_->intersect(ray);
   if (node) {
@@ -98,18 +102,32 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   if (!hit) {
     const Color background = shader_->background(ray.direction);
     if (node) node->local = node->radiance = background;
+    if (automaton)  // the environment is a light: E S* L
+      add_accepted(*automaton, automaton->step(lpe->state, Event::kLight), weight * background,
+                   lpe->out);
     return background;
   }
   const Material& material = scene_->materials[hit->material];
   // Decorrelate the area-light samples of different nodes of one pixel's tree.
   const auto node_pattern = static_cast<uint32_t>(
       hash_combine(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind)));
+  LocalTerms terms;
   Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
-                           kind != RayTreeNode::Kind::kPrimary);
+                           kind != RayTreeNode::Kind::kPrimary, automaton ? &terms : nullptr);
   // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
   Color transmittance(1.0);
   if (const auto* d = std::get_if<DielectricMaterial>(&material.model); d && !hit->front_face)
     transmittance = glm::exp(-d->absorption * glm::length(hit->p - start));
+  if (automaton) {
+    // This node's terms, weighted as trace()'s caller weights them: weight * transmittance.
+    const Color w = weight * transmittance;
+    const lpe::Automaton::State s = lpe->state;
+    add_accepted(*automaton, automaton->step(s, Event::kLight), w * terms.emission, lpe->out);
+    add_accepted(*automaton, automaton->step(automaton->step(s, Event::kDiffuse), Event::kLight),
+                 w * terms.diffuse, lpe->out);
+    add_accepted(*automaton, automaton->step(automaton->step(s, Event::kGlossy), Event::kLight),
+                 w * terms.glossy, lpe->out);
+  }
   const bool brdf = shader_->settings().model == LocalSettings::Model::kBrdf;
   const SpecularSplit split = specular_split(material, *scene_, -ray.direction, *hit, brdf);
   if (node) {
@@ -145,13 +163,22 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
       if (node) node->pruned = "min_weight";
       continue;
     }
+    // A reflected or refracted ray is an S event. With --paths the image needs only matching
+    // terms, so a subtree no expression can match is not traced (its area samples are keyed by
+    // depth and kind, so the other nodes keep theirs).
+    LpeCursor child_lpe{};
+    if (automaton) {
+      child_lpe = {automaton->step(lpe->state, Event::kSpecular), lpe->out};
+      if (lpe_.filter_paths && !automaton->alive(child_lpe.state)) continue;
+    }
     RayTreeNode* child_node = nullptr;
     if (node) {
       node->children.push_back(std::make_unique<RayTreeNode>());
       child_node = node->children.back().get();
     }
     L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), hit->p, child.kind, depth + 1,
-                         child_weight, pattern, rays_traced, child_node);
+                         child_weight, pattern, rays_traced, child_node,
+                         automaton ? &child_lpe : nullptr);
   }
   L *= transmittance;
   if (node) node->radiance = L;
@@ -159,24 +186,41 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
 }
 
 Color WhittedIntegrator::pixel_value(int x, int y, int pass, int spp, uint64_t* rays,
-                                     RayTreeNode* root) const {
+                                     RayTreeNode* root, Color* lpe_out) const {
   const int width = scene_->camera.width;
   const uint64_t seed = scene_->render.seed;
   const Vec2 u = pixel_sample(seed, x, y, width, pass, spp);
   const Ray ray = camera_->generate_ray(x + u.x, y + u.y, u);
   const auto pattern = static_cast<uint32_t>(hash_combine(pixel_seed(seed, x, y, width), pass));
-  const Color c =
-      trace(ray, ray.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0), pattern, rays, root);
+  const lpe::Automaton* automaton = lpe_out ? lpe_.automaton.get() : nullptr;
+  const LpeCursor eye =
+      automaton ? LpeCursor{automaton->step(automaton->start(), lpe::Event::kEye), lpe_out}
+                : LpeCursor{};
+  Color c = trace(ray, ray.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0), pattern, rays, root,
+                  automaton ? &eye : nullptr);
+  // --paths: the image is the matching part, clamped as the whole would be (opengl model).
+  if (automaton && lpe_.filter_paths) c = lpe_out[lpe_.paths_index()];
   return shader_->settings().clamp ? clamp01(c) : c;
 }
 
 void WhittedIntegrator::render(Film& film, RenderControl& control) {
   spp_ = control.spp;
+  const bool labelled = lpe_.automaton != nullptr;
   run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
     uint64_t rays = 0;
+    std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
     for (int y = tile.y0; y < tile.y1; ++y)
-      for (int x = tile.x0; x < tile.x1; ++x)
-        film.add_sample(x, y, pixel_value(x, y, pass, spp_, &rays, nullptr));
+      for (int x = tile.x0; x < tile.x1; ++x) {
+        if (!labelled) {
+          film.add_sample(x, y, pixel_value(x, y, pass, spp_, &rays, nullptr));
+          continue;
+        }
+        lpe_out.fill(Color(0.0));
+        film.add_sample(x, y, pixel_value(x, y, pass, spp_, &rays, nullptr, lpe_out.data()));
+        // Layers hold the unclamped parts: with the opengl model's clamp they sum to the
+        // unclamped image (docs/LPE.md).
+        for (size_t i = 0; i < lpe_.layer_count; ++i) film.add_layer_sample(x, y, i, lpe_out[i]);
+      }
     control.rays_traced += rays;
   });
 }

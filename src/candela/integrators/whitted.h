@@ -2,6 +2,11 @@
 // 6.2, 6.4, 6.7). The image is the sum over each pixel's binary ray tree of the local term at
 // every node: L = T [L_local + k_r L(reflected) + k_t L(refracted)], light paths L D? S* E.
 //
+// Light path expressions (render.paths, render.lpe_layers; docs/LPE.md): the automaton is
+// stepped down the tree, E at the eye and S per reflected or refracted ray; at each node the
+// emission (and a miss's background) is L, the local term's diffuse part D L and its highlight
+// G L (S for an expression without G).
+//
 // Settings (render.whitted): the keys of `local` (shadows default true), min_weight,
 // area_samples; render.max_depth (default 8) limits the depth of the tree.
 #pragma once
@@ -12,6 +17,7 @@
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local_shading.h"
+#include "candela/integrators/lpe_setup.h"
 #include "candela/integrators/ray_tree.h"
 
 namespace candela {
@@ -39,15 +45,26 @@ class WhittedIntegrator : public Integrator {
   }
   std::optional<PixelExplanation> explain_pixel(int x, int y) const override;
 
+  // Light path expressions along one ray: the automaton state after the events from the eye
+  // up to this ray, and the outputs (one per expression) its matching terms are added to.
+  struct LpeCursor {
+    lpe::Automaton::State state;
+    Color* out;
+  };
+
   // Radiance along a ray whose tree starts at `depth`; `node` (may be null) receives the tree.
   // `start` is the surface point (or eye) the ray leaves from: ray.origin is pushed off the
-  // surface by an epsilon, and Beer-Lambert attenuation uses the true segment length.
+  // surface by an epsilon, and Beer-Lambert attenuation uses the true segment length. With
+  // `lpe` (and expressions prepared), the terms of the subtree are also added, weighted, to the
+  // outputs of the expressions they match.
   Color trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
-              const Color& weight, uint32_t pattern, uint64_t* rays_traced,
-              RayTreeNode* node) const;
+              const Color& weight, uint32_t pattern, uint64_t* rays_traced, RayTreeNode* node,
+              const LpeCursor* lpe = nullptr) const;
 
  private:
-  Color pixel_value(int x, int y, int pass, int spp, uint64_t* rays, RayTreeNode* root) const;
+  // lpe_out (one Color per expression, zeroed) receives the unclamped matching parts.
+  Color pixel_value(int x, int y, int pass, int spp, uint64_t* rays, RayTreeNode* root,
+                    Color* lpe_out = nullptr) const;
   const Scene* scene_ = nullptr;
   std::unique_ptr<Accel> accel_;
   std::unique_ptr<Camera> camera_;
@@ -55,6 +72,7 @@ class WhittedIntegrator : public Integrator {
   int max_depth_ = 8;
   double min_weight_ = 1e-3;
   int spp_ = 1;
+  RenderExpressions lpe_;
 };
 
 }  // namespace candela

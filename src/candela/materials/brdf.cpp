@@ -42,4 +42,10 @@ Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, co
   return Bsdf(material, scene, uv, n, true).eval(wo, wi);
 }
 
+BsdfLobes eval_brdf_lobes(const Material& material, const Scene& scene, const Vec2& uv,
+                          const Vec3& wo, const Vec3& wi, const Vec3& n) {
+  if (glm::dot(n, wo) <= 0.0 || glm::dot(n, wi) <= 0.0) return {};
+  return Bsdf(material, scene, uv, n, true).eval_lobes(wo, wi);
+}
+
 }  // namespace candela

@@ -3,6 +3,7 @@
 // specular materials (mirror, dielectric, smooth conductor) return 0 here.
 #pragma once
 
+#include "candela/materials/bsdf.h"
 #include "candela/scene/scene.h"
 
 namespace candela {
@@ -14,6 +15,10 @@ namespace candela {
 // k_s are scaled by phong_energy_scale there.
 Color eval_brdf(const Material& material, const Scene& scene, const Vec2& uv, const Vec3& wo,
                 const Vec3& wi, const Vec3& n);
+
+// The same by lobe (diffuse, glossy): eval_brdf == eval_brdf_lobes().sum() exactly.
+BsdfLobes eval_brdf_lobes(const Material& material, const Scene& scene, const Vec2& uv,
+                          const Vec3& wo, const Vec3& wi, const Vec3& n);
 
 // True for materials whose BSDF is a delta distribution only (mirror, dielectric, smooth
 // conductor): eval_brdf is 0 for them.

@@ -10,3 +10,5 @@ candela_add_test(path_lpe_test ${CMAKE_CURRENT_LIST_DIR}/path_lpe_test.cpp)
 candela_add_test(compare_test ${CMAKE_CURRENT_LIST_DIR}/compare_test.cpp)
 # Light path expressions in `whitted` (docs/LPE.md).
 candela_add_test(whitted_lpe_test ${CMAKE_CURRENT_LIST_DIR}/whitted_lpe_test.cpp)
+# Light path expressions in `radiosity` (docs/LPE.md).
+candela_add_test(radiosity_lpe_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_lpe_test.cpp)

@@ -2,7 +2,9 @@
 // light path expression tests of each integrator (docs/LPE.md).
 #pragma once
 
+#include <fstream>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -19,7 +21,7 @@ struct Rendered {
 };
 
 // `paths`: --paths ("" for none); `layers`: --lpe NAME=EXPR; `sets`: --set KEY=VALUE, or
-// "spp=N" for --spp.
+// "spp=N" for --spp, "resolution=N" for an N x N image.
 inline Rendered render_lpe(const std::string& json, const std::string& integrator,
                            const std::string& paths,
                            const std::vector<std::pair<std::string, std::string>>& layers = {},
@@ -31,11 +33,20 @@ inline Rendered render_lpe(const std::string& json, const std::string& integrato
   for (const std::string& s : sets)
     if (s.starts_with("spp="))
       scene->render.spp = std::stoi(s.substr(4));
+    else if (s.starts_with("resolution="))
+      scene->camera.width = scene->camera.height = std::stoi(s.substr(11));
     else
       apply_setting_override(*scene, s);
   RenderControl control;
   RenderResult result = render_scene(*scene, control);
   return Rendered{std::move(scene), std::move(result)};
+}
+
+inline std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
 }
 
 }  // namespace candela::test

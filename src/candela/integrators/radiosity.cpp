@@ -1,6 +1,7 @@
 #include "candela/integrators/radiosity.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 
@@ -88,6 +89,34 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("radiosity: the OpenGL ambient term is ignored (interreflection is computed instead)");
 
+  // The display mode and the light path expressions first: an expression that this method
+  // cannot render exactly is refused before the solve.
+  std::string display = str("display");
+  if (!setting_given(scene, "radiosity", "display") &&
+      setting_given(scene, "radiosity", "final_gather"))
+    display = "final_gather";
+  mode_ = display == "flat"     ? DisplayMode::kFlat
+          : display == "smooth" ? DisplayMode::kSmooth
+                                : DisplayMode::kFinalGather;
+  gather_rays_ = inum("final_gather");
+  lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
+  bounce_sets_ = lpe_.automaton ? bounce_sets(*lpe_.automaton) : std::vector<BounceSet>{};
+  // In final_gather mode the gathered patch values stand for one more reflection (display.h).
+  const int shift = mode_ == DisplayMode::kFinalGather ? 1 : 0;
+  bool needs_terms = false;
+  for (size_t i = 0; i < bounce_sets_.size(); ++i) {
+    const BounceSet& set = bounce_sets_[i];
+    needs_terms = needs_terms || set.needs_terms(shift);
+    if (set.empty())
+      log_warning(
+          "radiosity: light path expression '{}' matches none of the paths radiosity computes "
+          "(L D* E); its {} is black",
+          lpe_.expressions[i].source(), i < lpe_.layer_count ? "layer" : "image");
+    else
+      log_info("radiosity: light path expression '{}' selects L D^k E with {}",
+               lpe_.expressions[i].source(), set.describe());
+  }
+
   auto t = std::chrono::steady_clock::now();
   MeshingOptions mo;
   mo.patch_area = num("patch_area");
@@ -113,6 +142,20 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
 
   std::string method = str("method");
   if (method == "auto") method = n <= kAutoFullMaxPatches ? "full" : "hierarchical";
+  if (needs_terms && method != "full")
+    throw InputError(fmt::format(
+        "radiosity: the light path expressions select some numbers of diffuse reflections and "
+        "not others ({}), which needs the solution's Neumann terms: use method full (the "
+        "hierarchical solver has only the total; with it an expression may select L E, "
+        "L D E in final_gather display, or all the rest)",
+        [&] {
+          std::vector<std::string> parts;
+          for (size_t i = 0; i < bounce_sets_.size(); ++i)
+            if (bounce_sets_[i].needs_terms(shift))
+              parts.push_back(fmt::format("'{}': {}", lpe_.expressions[i].source(),
+                                          bounce_sets_[i].describe()));
+          return fmt::format("{}", fmt::join(parts, "; "));
+        }()));
   std::string ff = str("form_factors");
   if (ff == "auto") ff = method == "full" ? "hemicube" : "raycast";
   const std::string solver = str("solver");
@@ -167,6 +210,14 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     stats_.residual = r.residual;
     stats_.converged = r.converged;
     stats_.energy = energy_balance(F, emission, direct, rho, area, leaf_radiosity_);
+    if (needs_terms) {
+      // b_1 = rho D + rho F E (radiosity/bounce_terms.h), from the same matrix.
+      std::vector<Color> first(static_cast<size_t>(n));
+      for (size_t i = 0; i < first.size(); ++i)
+        first[i] = rho[i] * direct[i] + rho[i] * gather_row(F, i, emission);
+      BounceTerms terms(F, rho, std::move(first));
+      select_lpe_radiosity(emission, &terms, shift, tolerance, max_iterations);
+    }
     if (so.kind == SolverKind::kShooting)
       for (size_t i = 0; i < leaf_radiosity_.size(); ++i)
         leaf_radiosity_[i] += rho[i] * r.ambient;  // Cohen et al. 1988 section 4
@@ -214,28 +265,59 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     log_info("radiosity: wrote {} patches to '{}'", n, path);
   }
 
-  std::string display = str("display");
-  if (!setting_given(scene, "radiosity", "display") &&
-      setting_given(scene, "radiosity", "final_gather"))
-    display = "final_gather";
-  mode_ = display == "flat"     ? DisplayMode::kFlat
-          : display == "smooth" ? DisplayMode::kSmooth
-                                : DisplayMode::kFinalGather;
-  gather_rays_ = inum("final_gather");
   display_ =
       std::make_unique<RadiosityDisplay>(*mesh_, *accel_, leaf_radiosity_, *lights_, *emitters_);
+  if (lpe_.automaton && !needs_terms)
+    select_lpe_radiosity(emission, nullptr, shift, tolerance, max_iterations);
+  lpe_displays_.clear();
+  for (const std::vector<Color>& b : lpe_leaf_radiosity_)
+    lpe_displays_.push_back(
+        std::make_unique<RadiosityDisplay>(*mesh_, *accel_, b, *lights_, *emitters_));
+}
+
+void RadiosityIntegrator::select_lpe_radiosity(std::span<const Color> emission, BounceTerms* terms,
+                                               int shift, double tolerance, int max_terms) {
+  std::vector<Color> reflected(leaf_radiosity_.size());
+  for (size_t i = 0; i < reflected.size(); ++i) reflected[i] = leaf_radiosity_[i] - emission[i];
+  lpe_leaf_radiosity_.clear();
+  for (const BounceSet& set : bounce_sets_) {
+    std::vector<Color> b = select_reflected(set, shift, reflected, terms, tolerance, max_terms);
+    for (size_t i = 0; i < b.size(); ++i) b[i] += emission[i];
+    lpe_leaf_radiosity_.push_back(std::move(b));
+  }
 }
 
 void RadiosityIntegrator::render(Film& film, RenderControl& control) {
   const int width = film.width();
   const uint64_t seed = scene_->render.seed;
+  const bool final_gather = mode_ == DisplayMode::kFinalGather;
   run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
     uint64_t rays = 0;
+    std::vector<Color> lpe_out(lpe_displays_.size());
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
         Pcg32 rng;
         const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width, pass, &rng);
-        film.add_sample(x, y, display_->radiance(ray, mode_, gather_rays_, rng, &rays));
+        if (lpe_displays_.empty()) {
+          film.add_sample(x, y, display_->radiance(ray, mode_, gather_rays_, rng, &rays));
+          continue;
+        }
+        // Each expression's display sees the same camera ray and the same gather rays (the
+        // generator restarts from here), so that disjoint expressions sum to the image.
+        const Pcg32 start = rng;
+        Color image(0.0);
+        if (!lpe_.filter_paths) image = display_->radiance(ray, mode_, gather_rays_, rng, &rays);
+        for (size_t i = 0; i < lpe_displays_.size(); ++i) {
+          Pcg32 r = start;
+          RadiosityDisplay::Parts p;
+          lpe_displays_[i]->radiance(ray, mode_, gather_rays_, r, &rays, &p);
+          const BounceSet& set = bounce_sets_[i];
+          lpe_out[i] = (set.contains(0) ? p.emitted : Color(0.0)) +
+                       (final_gather && set.contains(1) ? p.direct : Color(0.0)) + p.reflected;
+        }
+        if (lpe_.filter_paths) image = lpe_out[lpe_.paths_index()];
+        film.add_sample(x, y, image);
+        for (size_t i = 0; i < lpe_.layer_count; ++i) film.add_layer_sample(x, y, i, lpe_out[i]);
       }
     control.rays_traced += rays;
   });

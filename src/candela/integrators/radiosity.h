@@ -7,6 +7,10 @@
 // Light paths L D* E. Point, spot, directional and environment lights shoot their direct
 // illumination onto the patches first; materials reflect with their diffuse coefficient k_d.
 //
+// Light path expressions (render.paths, render.lpe_layers; docs/LPE.md "radiosity"): the
+// image of an expression is the part of L D* E it matches, sorted by the number of diffuse
+// reflections with the Neumann terms of the solution (radiosity/bounce_terms.h).
+//
 // Settings (render.radiosity): method, form_factors, solver, patches, patch_area, hemicube_res,
 // hemicube_points, raycast_samples, quadrature_order, visibility_rays, bf_epsilon, tolerance,
 // max_iterations, direct_samples, display, final_gather, export. docs/INTEGRATORS.md documents
@@ -21,6 +25,8 @@
 #include "candela/camera/camera.h"
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
+#include "candela/integrators/lpe_setup.h"
+#include "candela/radiosity/bounce_terms.h"
 #include "candela/radiosity/direct_light.h"
 #include "candela/radiosity/display.h"
 #include "candela/radiosity/patch_mesh.h"
@@ -63,6 +69,9 @@ class RadiosityIntegrator : public Integrator {
   DisplayMode display_mode() const { return mode_; }
 
  private:
+  // Fills lpe_leaf_radiosity_ from leaf_radiosity_ (B) and the leaves' emission E.
+  void select_lpe_radiosity(std::span<const Color> emission, BounceTerms* terms, int shift,
+                            double tolerance, int max_terms);
   const Scene* scene_ = nullptr;
   std::unique_ptr<PatchMesh> mesh_;
   std::unique_ptr<Accel> accel_;
@@ -74,6 +83,12 @@ class RadiosityIntegrator : public Integrator {
   DisplayMode mode_ = DisplayMode::kSmooth;
   int gather_rays_ = 32;
   RadiosityStats stats_;
+  // Light path expressions: per expression, the k of L D^k E it matches, the leaf radiosity
+  // E + (its part of B - E) and a display of that.
+  RenderExpressions lpe_;
+  std::vector<BounceSet> bounce_sets_;
+  std::vector<std::vector<Color>> lpe_leaf_radiosity_;
+  std::vector<std::unique_ptr<RadiosityDisplay>> lpe_displays_;
 };
 
 }  // namespace candela

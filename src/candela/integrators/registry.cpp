@@ -27,7 +27,8 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "Radiosity: patches, form factors (hemicube, ray cast, analytic), Jacobi / Gauss-Seidel / "
        "shooting or hierarchical solve, flat / smooth / final-gather display (seed chapter "
        "6.5.3)",
-       radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }},
+       radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }, false,
+       true},
   };
   return registry;
 }

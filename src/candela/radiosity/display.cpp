@@ -92,19 +92,29 @@ Color RadiosityDisplay::reflected_smooth(const PatchLocation& loc) const {
 }
 
 Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng,
-                                 uint64_t* rays) const {
+                                 uint64_t* rays, Parts* parts) const {
+  Parts unused;
+  Parts& out = parts ? *parts : unused;
+  out = Parts{};
   const std::optional<Hit> hit = accel_.intersect(ray);
   ++*rays;
-  if (!hit) return lights_.environment(ray.direction);
+  if (!hit) return out.emitted = lights_.environment(ray.direction);
   const Scene& scene = mesh_.scene();
   const Material& m = scene.materials[static_cast<size_t>(hit->material)];
   // DESIGN.md section 2: emission leaves the front side only, unless two_sided.
   const Color le = (hit->front_face || m.two_sided) ? m.emission : Color(0.0);
+  out.emitted = le;
   const PatchLocation loc = mesh_.locate(*hit);
   if (loc.element < 0) return le;
   const int leaf = mesh_.element(loc.element).leaf;
-  if (mode == DisplayMode::kFlat) return le + reflected_flat(leaf) * kInvPi;
-  if (mode == DisplayMode::kSmooth) return le + reflected_smooth(loc) * kInvPi;
+  if (mode == DisplayMode::kFlat) {
+    out.reflected = reflected_flat(leaf) * kInvPi;
+    return le + reflected_flat(leaf) * kInvPi;
+  }
+  if (mode == DisplayMode::kSmooth) {
+    out.reflected = reflected_smooth(loc) * kInvPi;
+    return le + reflected_smooth(loc) * kInvPi;
+  }
 
   // Final gather.
   const Vec3 n = hit->front_face ? hit->n_geo : -hit->n_geo;
@@ -124,7 +134,7 @@ Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_ra
   }
   Vec3 t1, t2;
   orthonormal_basis(n, t1, t2);
-  Color gathered(0.0);
+  Color gathered(0.0), escaped(0.0), from_patches(0.0);
   const auto pattern = rng.next_u32();
   for (int i = 0; i < gather_rays; ++i) {
     const Vec2 u =
@@ -134,13 +144,22 @@ Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_ra
     ++*rays;
     const std::optional<Hit> h2 = accel_.intersect(g);
     if (!h2) {
-      gathered += lights_.environment(g.direction);
+      const Color env = lights_.environment(g.direction);
+      gathered += env;
+      escaped += env;
       continue;
     }
     const PatchLocation l2 = mesh_.locate(*h2);
-    if (l2.element >= 0) gathered += reflected_flat(mesh_.element(l2.element).leaf) * kInvPi;
+    if (l2.element >= 0) {
+      const Color r = reflected_flat(mesh_.element(l2.element).leaf) * kInvPi;
+      gathered += r;
+      from_patches += r;
+    }
   }
   // Lambert: L = L_e + (rho/pi) E_direct + rho mean(L_i) with cosine-distributed rays.
+  const double inv_n = gather_rays > 0 ? 1.0 / static_cast<double>(gather_rays) : 0.0;
+  out.direct = rho * (irradiance * kInvPi) + rho * escaped * inv_n;
+  out.reflected = rho * from_patches * inv_n;
   return le + rho * (irradiance * kInvPi) +
          (gather_rays > 0 ? rho * gathered / static_cast<double>(gather_rays) : Color(0.0));
 }

@@ -32,9 +32,19 @@ class RadiosityDisplay {
   RadiosityDisplay(const PatchMesh& mesh, const Accel& accel, std::span<const Color> leaf_radiosity,
                    const DirectLights& lights, const EmitterSampler& emitters);
 
-  // Radiance arriving along a camera ray.
-  Color radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng,
-                 uint64_t* rays) const;
+  // The radiance of a camera ray by the number k of diffuse reflections of its paths L D^k E
+  // (light path expressions, docs/LPE.md "radiosity"): `emitted` is k = 0 (an emitter or the
+  // environment seen directly); in final_gather mode `direct` is k = 1 (the next-event and
+  // point-light irradiance and the gather rays that escape to the environment) and `reflected`
+  // the gather rays' patch values (B - E) / pi, whose paths have one more D than the patch's;
+  // in flat and smooth mode `reflected` is (B - E) / pi of the patch seen and `direct` is 0.
+  struct Parts {
+    Color emitted{0.0}, direct{0.0}, reflected{0.0};
+  };
+  // Radiance arriving along a camera ray; with `parts`, also split as above (the sum of the
+  // parts equals the radiance up to rounding).
+  Color radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng, uint64_t* rays,
+                 Parts* parts = nullptr) const;
 
   // Reflected radiosity B - E of a leaf, flat and interpolated at (u, v) in it.
   Color reflected_flat(int leaf) const { return reflected_[static_cast<size_t>(leaf)]; }

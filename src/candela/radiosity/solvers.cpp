@@ -9,9 +9,6 @@
 
 namespace candela {
 
-namespace {
-
-// (F B)_i.
 Color gather_row(const FormFactorMatrix& F, size_t i, std::span<const Color> B) {
   const float* row = &F.f[i * static_cast<size_t>(F.n)];
   double r = 0.0, g = 0.0, b = 0.0;
@@ -29,6 +26,8 @@ double max_channel(std::span<const Color> v) {
   for (const Color& c : v) m = std::max(m, max_component(glm::abs(c)));
   return m;
 }
+
+namespace {
 
 void transpose(FormFactorMatrix& F) {
   const size_t n = static_cast<size_t>(F.n);

@@ -43,6 +43,10 @@ SolveResult solve_radiosity(FormFactorMatrix& F, std::span<const Color> E,
                             std::span<const Color> rho, std::span<const double> area,
                             const SolveOptions& options, std::vector<Color>& B);
 
+// (F B)_i, and max_i,c |v_i,c|.
+Color gather_row(const FormFactorMatrix& F, size_t i, std::span<const Color> B);
+double max_channel(std::span<const Color> v);
+
 // max_i,c |E + rho F B - B| / max_i,c B.
 double relative_residual(const FormFactorMatrix& F, std::span<const Color> E,
                          std::span<const Color> rho, std::span<const Color> B);

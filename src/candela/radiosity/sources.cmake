@@ -12,5 +12,6 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/hierarchical.cpp
   ${CMAKE_CURRENT_LIST_DIR}/direct_light.cpp
   ${CMAKE_CURRENT_LIST_DIR}/display.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/bounce_terms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ply_export.cpp
 )

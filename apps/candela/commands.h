@@ -40,6 +40,7 @@ struct CompareOptions {
   std::vector<std::string> set;
   int threads = 0;
   std::string output_dir;
+  std::vector<std::string> lpe;  // --lpe EXPR (repeatable): one report per expression
 };
 void add_compare_command(CLI::App& app, CompareOptions& options);
 // Exit status 0 if every pair agrees, 2 if some pair differs.

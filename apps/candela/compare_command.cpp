@@ -1,6 +1,9 @@
 // `candela compare SCENE -i A,B,...`: renders one scene with several integrators (same camera,
-// seed and budget) and reports how their images agree (render/compare.h).
+// seed and budget) and reports how their images agree (render/compare.h). With `--lpe EXPR`
+// (repeatable) there is one report per expression, in which every integrator that supports light
+// path expressions renders only the paths EXPR matches (docs/LPE.md, "compare --lpe").
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -10,6 +13,7 @@
 #include "candela/core/parallel.h"
 #include "candela/film/film_stats.h"
 #include "candela/film/image_io.h"
+#include "candela/lpe/lpe.h"
 #include "candela/render/compare.h"
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
@@ -32,7 +36,75 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)");
   cmd->add_option("-o,--output-dir", o.output_dir,
                   "folder for the difference images (default: the current folder)");
+  cmd->add_option("--lpe", o.lpe,
+                  "light path expression (repeatable): one report per expression, each "
+                  "integrator that supports expressions rendering only the matching paths "
+                  "(docs/LPE.md)");
 }
+
+namespace {
+
+// Renders every scene, prints the table of means and every pair; true if all pairs agree.
+// `whole[i]`: scene i renders all its paths although the report is for an expression.
+// Difference images are named diff_A_vs_B<suffix>.png.
+bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& labels,
+            const std::vector<bool>& whole, const std::filesystem::path& dir,
+            const std::string& suffix) {
+  std::vector<RenderResult> results;
+  std::printf("%-10s %8s %12s  %-38s %s\n", "integrator", "spp", "render s", "image mean (R, G, B)",
+              "standard error");
+  for (const Scene& s : scenes) {
+    RenderControl control;
+    results.push_back(render_scene(s, control));
+    const RegionStats st =
+        region_stats(*results.back().film, 0, 0, s.camera.width, s.camera.height);
+    std::printf(
+        "%s\n",
+        fmt::format("{:<10} {:>8} {:>12.3f}  ({:.6g}, {:.6g}, {:.6g}){:<8} ({:.2g}, {:.2g}, "
+                    "{:.2g})",
+                    labels[results.size() - 1] + (whole[results.size() - 1] ? "*" : ""),
+                    results.back().spp, results.back().render_s, st.mean.r, st.mean.g, st.mean.b,
+                    "", st.standard_error.r, st.standard_error.g, st.standard_error.b)
+            .c_str());
+  }
+  for (size_t i = 0; i < results.size(); ++i)
+    if (results[i].spp < 2)
+      std::printf(
+          "note: %s has %d sample per pixel, so its standard error cannot be estimated "
+          "(shown as 0); give --spp 2 or more for Monte Carlo integrators\n",
+          labels[i].c_str(), results[i].spp);
+  bool all_agree = true;
+  std::printf(
+      "\npair                     relative difference of means (R, G, B)  blocks outside "
+      "(of 64)  worst block  verdict\n");
+  for (size_t i = 0; i < results.size(); ++i)
+    for (size_t j = i + 1; j < results.size(); ++j) {
+      const FilmComparison c = compare_films(*results[i].film, *results[j].film);
+      all_agree = all_agree && c.agree();
+      const std::string pair = labels[i] + " vs " + labels[j];
+      std::string file = fmt::format("diff_{}_vs_{}{}.png", labels[i], labels[j], suffix);
+      std::replace(file.begin(), file.end(), '#', '_');
+      const std::string image = (dir / file).string();
+      WriteOptions wo;
+      wo.srgb = false;
+      write_image(image, difference_image(*results[i].film, *results[j].film), wo);
+      std::printf(
+          "%s\n",
+          fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
+                      "{}",
+                      pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
+                      100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
+                      c.worst_block_y, c.worst_block_ratio,
+                      c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)"))
+              .c_str());
+      std::printf("  difference image: %s\n", image.c_str());
+    }
+  if (std::find(whole.begin(), whole.end(), true) != whole.end())
+    std::printf("* does not support light path expressions: its whole image is compared\n");
+  return all_agree;
+}
+
+}  // namespace
 
 int run_compare(const CompareOptions& o) {
   if (o.integrators.size() < 2)
@@ -54,59 +126,38 @@ int run_compare(const CompareOptions& o) {
     resolve_integrator(s);  // an unknown name fails before any work
     scenes.push_back(std::move(s));
   }
+  // Light path expressions: every one parses, and some integrator renders it, before any work.
+  if (!o.lpe.empty()) {
+    for (const std::string& e : o.lpe) lpe::Expression::parse(e);
+    std::vector<std::string> supporting;
+    for (const IntegratorInfo& i : integrator_registry())
+      if (i.supports_lpe) supporting.push_back(i.name);
+    if (std::none_of(scenes.begin(), scenes.end(),
+                     [](const Scene& s) { return resolve_integrator(s).supports_lpe; }))
+      throw InputError(fmt::format(
+          "compare: --lpe needs at least one integrator that supports light path expressions "
+          "({}); -i gave {}",
+          fmt::join(supporting, ", "), fmt::join(o.integrators, ", ")));
+  }
   const std::filesystem::path dir = o.output_dir.empty() ? "." : o.output_dir;
   std::filesystem::create_directories(dir);
-
   ThreadLimit limit(o.threads);
-  std::vector<RenderResult> results;
-  std::printf("%-10s %8s %12s  %-38s %s\n", "integrator", "spp", "render s", "image mean (R, G, B)",
-              "standard error");
-  for (const Scene& s : scenes) {
-    RenderControl control;
-    results.push_back(render_scene(s, control));
-    const RegionStats st =
-        region_stats(*results.back().film, 0, 0, s.camera.width, s.camera.height);
-    std::printf(
-        "%s\n",
-        fmt::format("{:<10} {:>8} {:>12.3f}  ({:.6g}, {:.6g}, {:.6g}){:<8} ({:.2g}, {:.2g}, "
-                    "{:.2g})",
-                    labels[results.size() - 1], results.back().spp, results.back().render_s,
-                    st.mean.r, st.mean.g, st.mean.b, "", st.standard_error.r, st.standard_error.g,
-                    st.standard_error.b)
-            .c_str());
-  }
-  for (size_t i = 0; i < results.size(); ++i)
-    if (results[i].spp < 2)
-      std::printf(
-          "note: %s has %d sample per pixel, so its standard error cannot be estimated "
-          "(shown as 0); give --spp 2 or more for Monte Carlo integrators\n",
-          labels[i].c_str(), results[i].spp);
   bool all_agree = true;
-  std::printf(
-      "\npair                     relative difference of means (R, G, B)  blocks outside "
-      "(of 64)  worst block  verdict\n");
-  for (size_t i = 0; i < results.size(); ++i)
-    for (size_t j = i + 1; j < results.size(); ++j) {
-      const FilmComparison c = compare_films(*results[i].film, *results[j].film);
-      all_agree = all_agree && c.agree();
-      const std::string pair = labels[i] + " vs " + labels[j];
-      std::string file = fmt::format("diff_{}_vs_{}.png", labels[i], labels[j]);
-      std::replace(file.begin(), file.end(), '#', '_');
-      const std::string image = (dir / file).string();
-      WriteOptions wo;
-      wo.srgb = false;
-      write_image(image, difference_image(*results[i].film, *results[j].film), wo);
-      std::printf(
-          "%s\n",
-          fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
-                      "{}",
-                      pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
-                      100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
-                      c.worst_block_y, c.worst_block_ratio,
-                      c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)"))
-              .c_str());
-      std::printf("  difference image: %s\n", image.c_str());
+  if (o.lpe.empty()) {
+    all_agree = report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, "");
+  } else {
+    for (size_t k = 0; k < o.lpe.size(); ++k) {
+      std::vector<Scene> with_paths = scenes;
+      std::vector<bool> whole;
+      for (Scene& s : with_paths) {
+        whole.push_back(!resolve_integrator(s).supports_lpe);
+        if (!whole.back()) s.render.paths = o.lpe[k];
+      }
+      std::printf("%sLight path expression %zu: %s\n", k ? "\n" : "", k + 1,
+                  lpe::Expression::parse(o.lpe[k]).to_string().c_str());
+      all_agree = report(with_paths, labels, whole, dir, fmt::format("_lpe{}", k + 1)) && all_agree;
     }
+  }
   std::printf(
       "\nAgreement: |a - b| <= 1 %% of b + 5 standard errors for the image mean, and 3 %% + 5 "
       "standard errors for each of 8x8 blocks; 'worst block' is the largest difference over its "

@@ -163,6 +163,24 @@ case $name in
     [ "$?" = 2 ] || fail "path vs local: expected exit 2: $(cat "$dir/out.txt")"
     grep -q "DIFFER" "$dir/out.txt" || fail "no DIFFER: $(cat "$dir/out.txt")"
     expect_error 1 "unknown integrator 'pth'" -- compare "$dir/s.json" -i path,pth -o "$dir/cmp" ;;
+  compare_lpe_reports_per_expression)
+    # --lpe: one report per expression. path and whitted agree on L D E (both render only those
+    # paths); whitted has no L D D+ E (its ray tree lights by shadow rays only), path does, so
+    # that report differs (exit 2). Bad expressions and integrators without support are errors
+    # before any work (exit 1).
+    INTEGRATOR=path W=32 H=24 SPP=8 scene
+    "$bin" compare "$dir/s.json" -i path,whitted --lpe "L D E" --spp 8 --set whitted.model=brdf -o "$dir/cmp" > "$dir/out.txt" 2>&1 || fail "status $?: $(cat "$dir/out.txt")"
+    grep -q "Light path expression 1: L D E" "$dir/out.txt" || fail "no expression header: $(cat "$dir/out.txt")"
+    grep -q "AGREE" "$dir/out.txt" || fail "no AGREE: $(cat "$dir/out.txt")"
+    [ -s "$dir/cmp/diff_path_vs_whitted_lpe1.png" ] || fail "no difference image: $(ls "$dir/cmp")"
+    "$bin" compare "$dir/s.json" -i path,whitted --lpe "L D E" --lpe "L D D+ E" --spp 8 --set whitted.model=brdf -o "$dir/cmp" > "$dir/out.txt" 2>&1
+    [ "$?" = 2 ] || fail "L D D+ E: expected exit 2: $(cat "$dir/out.txt")"
+    grep -q "Light path expression 2: L D D+ E" "$dir/out.txt" || fail "no second report: $(cat "$dir/out.txt")"
+    [ "$(grep -c "DIFFER" "$dir/out.txt")" = 1 ] || fail "expected exactly one DIFFER: $(cat "$dir/out.txt")"
+    [ -s "$dir/cmp/diff_path_vs_whitted_lpe2.png" ] || fail "no second difference image: $(ls "$dir/cmp")"
+    expect_error 1 "column 5" "expected one of L E D G S" -- compare "$dir/s.json" -i path,whitted --lpe "L D Q E" -o "$dir/cmp"
+    expect_error 1 "--lpe needs at least one integrator that supports light path expressions (whitted, path, radiosity)" -- compare "$dir/s.json" -i local,local --lpe "L D E" -o "$dir/cmp"
+    expect_error 1 "integrator 'local' does not support light path expressions" "supported by: whitted, path, radiosity" -- render "$dir/s.json" -i local --paths "L D E" -o "$dir/o.png" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

@@ -2,7 +2,8 @@
 # The cost of light path expression support in `path` with no expression given (issue 7,
 # docs/PERFORMANCE.md "Light path expressions"): BM_PathCornell/spp:16 (Cornell box 512x512,
 # 16 spp, 2 threads; the time is the render pass loop) from two builds of candela_bench, run
-# alternately ROUNDS times so that both see the same machine load, then the medians.
+# alternately ROUNDS times (before-after, then after-before, ...) so that both see the same
+# machine load, then the medians.
 #
 # usage: bench/lpe_cost_before_after.sh BEFORE_BENCH AFTER_BENCH [ROUNDS]
 #   e.g. git worktree add /tmp/before 881a5bd && cmake -S /tmp/before -B /tmp/before/build \
@@ -17,10 +18,13 @@ rounds=${3:-7}
 filter='BM_PathCornell/spp:16/'
 out=$(mktemp -d /tmp/candela_lpe_cost.XXXXXX)
 for ((i = 1; i <= rounds; ++i)); do
-  for side in before after; do
+  order="before after"
+  ((i % 2 == 0)) && order="after before"  # ABBA: neither build always runs first
+  for side in $order; do
     bin=$before
     [[ $side == after ]] && bin=$after
-    "$bin" --benchmark_filter="$filter" --benchmark_format=json >"$out/$side.$i.json" 2>/dev/null
+    "$bin" --benchmark_filter="$filter" --benchmark_out="$out/$side.$i.json" \
+      --benchmark_out_format=json >/dev/null 2>&1
   done
   echo "round $i of $rounds done ($(cut -d' ' -f1-3 /proc/loadavg) load)" >&2
 done

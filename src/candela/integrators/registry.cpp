@@ -20,7 +20,7 @@ const std::vector<IntegratorInfo>& integrator_registry() {
       {"whitted",
        "Whitted recursive ray tracing: local term + k_r reflected + k_t refracted, shadow rays "
        "(seed chapter 6.4.2)",
-       whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true},
+       whitted_settings_schema(), [] { return std::make_unique<WhittedIntegrator>(); }, true, true},
       {"path",
        "Monte Carlo path tracing of the rendering equation: next-event estimation with MIS, "
        "Russian roulette (seed chapter 6.2, 6.4.1)",
@@ -29,7 +29,8 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "Radiosity: patches, form factors (hemicube, ray cast, analytic), Jacobi / Gauss-Seidel / "
        "shooting or hierarchical solve, flat / smooth / final-gather display (seed chapter "
        "6.5.3)",
-       radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }},
+       radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }, false,
+       true},
       {"photon",
        "Photon mapping: global and caustic maps (L (S|D)* D), k-NN radiance estimate, direct "
        "light by ray tracing, final gathering (seed chapter 6.5.4; Jensen 2001)",

@@ -11,14 +11,9 @@
 
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
+#include "render_util.h"
 
 namespace candela::test {
-
-struct Rendered {
-  std::unique_ptr<Scene> scene;
-  RenderResult result;
-  const Film& film() const { return *result.film; }
-};
 
 // `paths`: --paths ("" for none); `layers`: --lpe NAME=EXPR; `sets`: --set KEY=VALUE, or
 // "spp=N" for --spp, "resolution=N" for an N x N image.

@@ -93,6 +93,11 @@ class Film {
     layers_[index(x, y) * layer_names_.size() + layer] += c;
   }
   Color layer_pixel(int x, int y, size_t layer) const;
+  // Sets layer i of pixel (x, y) to `value` for the pixel's current count (after set_pixel).
+  void set_layer_pixel(int x, int y, size_t layer, const Color& value) {
+    layers_[index(x, y) * layer_names_.size() + layer] =
+        value * static_cast<double>(pixels_[index(x, y)].count);
+  }
 
   uint32_t sample_count(int x, int y) const { return pixels_[index(x, y)].count; }
   // Mean of the samples so far; black for a pixel with none (an interrupted render).

@@ -39,13 +39,6 @@ double power_heuristic(double pdf_a, double pdf_b) {
   return a + b > 0.0 ? a / (a + b) : 0.0;
 }
 
-// f split by lobe; a BSDF with one kind of non-delta lobe needs no second evaluation.
-BsdfLobes lobes_of(const Bsdf& bsdf, const Vec3& wo, const Vec3& wi, const Color& f) {
-  if (!(bsdf.flags() & kBsdfGlossy)) return {f, Color(0.0)};
-  if (!(bsdf.flags() & kBsdfDiffuse)) return {Color(0.0), f};
-  return bsdf.eval_lobes(wo, wi);
-}
-
 }  // namespace
 
 // The light path expression bookkeeping of one path (docs/LPE.md): the path's throughput split

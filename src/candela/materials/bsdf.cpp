@@ -61,6 +61,12 @@ Frame::Frame(const Vec3& normal) : n(normal) {
   orthonormal_basis(n, s, t);
 }
 
+BsdfLobes lobes_of(const Bsdf& bsdf, const Vec3& wo, const Vec3& wi, const Color& f) {
+  if (!(bsdf.flags() & kBsdfGlossy)) return {f, Color(0.0)};
+  if (!(bsdf.flags() & kBsdfDiffuse)) return {Color(0.0), f};
+  return bsdf.eval_lobes(wo, wi);
+}
+
 Color segment_transmittance(const Material& m, bool front_face, double length) {
   if (front_face) return Color(1.0);
   const auto* d = std::get_if<DielectricMaterial>(&m.model);

@@ -142,6 +142,10 @@ class Bsdf {
   uint8_t flags_ = kBsdfNone;
 };
 
+// f = bsdf.eval(wo, wi) split by lobe, without a second evaluation when the BSDF has only one
+// kind of non-delta lobe (light path expressions, lpe/lpe.h).
+BsdfLobes lobes_of(const Bsdf& bsdf, const Vec3& wo, const Vec3& wi, const Color& f);
+
 // Beer-Lambert transmittance exp(-sigma_a length) of the segment a ray travelled inside an
 // absorbing dielectric: a hit on the back side (front_face false) of such a material ends a
 // segment inside it; 1 otherwise.

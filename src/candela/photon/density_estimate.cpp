@@ -26,36 +26,12 @@ double filter_weight(const EstimateOptions& o, double d2, double r) {
   return 0.0;
 }
 
-namespace {
-
-// Gathers the photons of the estimate and calls fn(photon, weight) for each accepted one.
-template <class Fn>
-void gather(const PhotonMap& map, const EstimateOptions& o, const Vec3& x, const Vec3& n_side,
-            std::vector<PhotonNeighbor>* scratch, Fn&& fn) {
-  map.nearest(x, o.k, o.max_radius, scratch);
-  if (scratch->empty()) return;
-  size_t count = scratch->size();
-  double r = o.max_radius;
-  if (count == static_cast<size_t>(o.k) && o.k > 1) {
-    r = std::sqrt(static_cast<double>(scratch->back().d2));
-    --count;  // the k-th photon sets the radius and is left out (see the header)
-  }
-  if (!(r > 0.0)) return;
-  const glm::vec3 n(n_side);
-  for (size_t i = 0; i < count; ++i) {
-    const Photon& ph = map[(*scratch)[i].index];
-    if (glm::dot(ph.n, n) < o.normal_cos || glm::dot(ph.wi, n) <= 0.0f) continue;
-    fn(ph, filter_weight(o, (*scratch)[i].d2, r));
-  }
-}
-
-}  // namespace
 
 Color radiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
                         const Vec3& n_side, const Vec3& wo, const Bsdf& bsdf,
                         std::vector<PhotonNeighbor>* scratch) {
   Color sum(0.0);
-  gather(map, o, x, n_side, scratch, [&](const Photon& ph, double w) {
+  for_each_estimate_photon(map, o, x, n_side, scratch, [&](const Photon& ph, double w) {
     sum += bsdf.eval(wo, Vec3(ph.wi)) * Color(ph.power) * w;
   });
   return sum;
@@ -64,7 +40,7 @@ Color radiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Ve
 Color irradiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
                           const Vec3& n_side, std::vector<PhotonNeighbor>* scratch) {
   Color sum(0.0);
-  gather(map, o, x, n_side, scratch,
+  for_each_estimate_photon(map, o, x, n_side, scratch,
          [&](const Photon& ph, double w) { sum += Color(ph.power) * w; });
   return sum;
 }

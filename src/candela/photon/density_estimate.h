@@ -14,6 +14,8 @@
 // below the query's side.
 #pragma once
 
+#include <cmath>
+#include <string>
 #include <vector>
 
 #include "candela/materials/bsdf.h"
@@ -35,6 +37,29 @@ struct EstimateOptions {
 
 // The kernel weight W(d) / A for squared distance d2 and radius r (see above).
 double filter_weight(const EstimateOptions& options, double d2, double r);
+
+// Gathers the photons of one estimate at x: calls fn(photon, weight) with weight = W(d) / A for
+// each photon the estimate sums (see the header comment), so that the estimate of a quantity g
+// is sum g(photon) weight. radiance_estimate is this with g = f_r(wo, wi_p) Phi_p.
+template <class Fn>
+void for_each_estimate_photon(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
+                              const Vec3& n_side, std::vector<PhotonNeighbor>* scratch, Fn&& fn) {
+  map.nearest(x, o.k, o.max_radius, scratch);
+  if (scratch->empty()) return;
+  size_t count = scratch->size();
+  double r = o.max_radius;
+  if (count == static_cast<size_t>(o.k) && o.k > 1) {
+    r = std::sqrt(static_cast<double>(scratch->back().d2));
+    --count;  // the k-th photon sets the radius and is left out (see above)
+  }
+  if (!(r > 0.0)) return;
+  const glm::vec3 n(n_side);
+  for (size_t i = 0; i < count; ++i) {
+    const Photon& ph = map[(*scratch)[i].index];
+    if (glm::dot(ph.n, n) < o.normal_cos || glm::dot(ph.wi, n) <= 0.0f) continue;
+    fn(ph, filter_weight(o, (*scratch)[i].d2, r));
+  }
+}
 
 // Reflected radiance at x towards wo (unit): the BSDF evaluated for every photon. n_side is the
 // unit geometric normal on the side of wo. `scratch` is reused between calls.

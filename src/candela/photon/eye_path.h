@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 
 #include "candela/core/rng.h"
@@ -20,7 +21,11 @@ struct VisiblePoint {
   Vec3 n_side{0.0};  // unit geometric normal on the side of wo
   Color beta{0.0};   // throughput of the specular chain from the eye
   std::optional<Bsdf> bsdf;
+  int specular_bounces = 0;  // delta bounces between the eye and this point (L ... D S^m E)
 };
+
+// Called for emission found on the specular chain: after `bounces` delta bounces, beta L_e.
+using EmissionCallback = std::function<void(int bounces, const Color& radiance)>;
 
 // Follows `ray` through at most max_depth delta bounces; adds beta L_e of every emitter and
 // environment seen on the way to *L (each is reached through delta events only, so all of it
@@ -30,8 +35,8 @@ std::optional<VisiblePoint> trace_to_visible_point(const Scene& scene, const Acc
                                                    int max_depth, Color* L, uint64_t* rays);
 
 // Reflected direct radiance at v towards v.wo from one light picked by power: f L_i |cos| / pdf
-// when the shadow ray is clear (without beta).
-Color direct_lighting(const Scene& scene, const Accel& accel, const LightSampler& lights,
-                      const VisiblePoint& v, Pcg32& rng, uint64_t* rays);
+// when the shadow ray is clear (without beta), split by the BSDF's lobes (sum() is the total).
+BsdfLobes direct_lighting(const Accel& accel, const LightSampler& lights, const VisiblePoint& v,
+                          Pcg32& rng, uint64_t* rays);
 
 }  // namespace candela

@@ -5,6 +5,7 @@
 
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/integrators/photon_lpe.h"
 #include "candela/render/render_loop.h"
 
 namespace candela {
@@ -86,6 +87,12 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   o.caustic_photons = static_cast<uint64_t>(setting_number(scene, "photon", "caustic_count"));
   o.max_depth = max_depth_;
   o.seed = scene.render.seed;
+  lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kLightToEye);
+  o.automaton = lpe_.automaton.get();
+  if (lpe_.automaton && irradiance_cache_) {
+    irradiance_cache_ = false;
+    log_info("photon: light path expressions: the irradiance cache is not used");
+  }
   if (lights_->empty()) log_warning("photon: the scene has no lights; the image will be black");
   maps_ = build_photon_maps(PhotonContext{scene, *accel_, *lights_}, o);
   log_info(
@@ -113,18 +120,24 @@ Color PhotonIntegrator::global_radiance(const Hit& hit, const Vec3& wo, const Bs
   return radiance_estimate(maps_.global, estimate_, hit.p, n_side, wo, bsdf, &scratch);
 }
 
-Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays) const {
+Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays,
+                               Color* lpe_out) const {
+  const EyeChain eye{lpe_.automaton.get(), v.specular_bounces};
+  thread_local std::vector<PhotonNeighbor> scratch;
   Color sum(0.0);
+  const double inv_n = 1.0 / static_cast<double>(gather_rays_);
   for (int i = 0; i < gather_rays_; ++i) {
     const double u_lobe = rng.next_float01();
     const Vec2 u(rng.next_float01(), rng.next_float01());
     const std::optional<BsdfSample> bs = v.bsdf->sample(v.wo, u_lobe, u);
     if (!bs || bs->pdf <= 0.0 || is_black(bs->f)) continue;
-    Color beta = bs->f * (std::abs(glm::dot(bs->wi, v.hit.n_shading)) / bs->pdf);
+    const double cos_over_pdf = std::abs(glm::dot(bs->wi, v.hit.n_shading)) / bs->pdf;
+    Color beta = bs->f * cos_over_pdf;
     // Through specular surfaces to the next non-specular one; emission found on the way is
     // L S* D E, which light sampling and the caustic map already count.
     Ray ray = spawn_ray(v.hit.p, v.hit.n_geo, bs->wi);
     Vec3 prev = v.hit.p;
+    int chain = 0;  // specular bounces between the two non-specular surfaces
     for (int depth = 0; depth < max_depth_; ++depth) {
       const std::optional<Hit> hit = accel_->intersect(ray);
       ++*rays;
@@ -135,51 +148,117 @@ Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays
       if (bsdf.is_black()) break;
       const Vec3 wo = -ray.direction;
       if (!bsdf.is_delta_only()) {
-        sum += beta * global_radiance(*hit, wo, bsdf);
+        if (!lpe_out) {
+          sum += beta * global_radiance(*hit, wo, bsdf);
+          break;
+        }
+        // Per photon: its state, this surface's lobe, the chain, the first surface's lobe (the
+        // gather direction's share of each), the eye chain.
+        const BsdfLobes first = lobes_of(*v.bsdf, v.wo, bs->wi, bs->f);
+        // The chain's own weight (specular bounces, absorption): beta without the first
+        // vertex's f |cos| / pdf, which is split by lobe instead.
+        Color chain_beta(0.0);
+        for (int c = 0; c < 3; ++c)
+          if (bs->f[c] > 0.0) chain_beta[c] = beta[c] / (bs->f[c] * cos_over_pdf);
+        const Vec3 n_side = hit->front_face ? hit->n_geo : -hit->n_geo;
+        for_each_estimate_photon(
+            maps_.global, estimate_, hit->p, n_side, &scratch, [&](const Photon& ph, double w) {
+              const Vec3 wi(ph.wi);
+              const Color f = bsdf.eval(wo, wi);
+              const Color light = f * Color(ph.power) * w;
+              sum += beta * light;
+              const BsdfLobes second = lobes_of(bsdf, wo, wi, f);
+              for (int l2 = 0; l2 < 2; ++l2) {
+                const Color& part2 = l2 == 0 ? second.diffuse : second.glossy;
+                if (is_black(part2)) continue;
+                EyeChain::State s = lpe_.automaton->step(
+                    ph.state, l2 == 0 ? lpe::Event::kDiffuse : lpe::Event::kGlossy);
+                for (int k = 0; k < chain; ++k) s = lpe_.automaton->step(s, lpe::Event::kSpecular);
+                eye.add_lobes(
+                    s, first,
+                    v.beta * chain_beta * cos_over_pdf * part2 * Color(ph.power) * (w * inv_n),
+                    lpe_out);
+              }
+            });
         break;
       }
       const std::optional<BsdfSample> s =
           bsdf.sample(wo, rng.next_float01(), Vec2(rng.next_float01(), rng.next_float01()));
       if (!s || s->pdf <= 0.0 || is_black(s->f)) break;
       beta *= s->f * (std::abs(glm::dot(s->wi, hit->n_shading)) / s->pdf);
+      ++chain;
       prev = hit->p;
       ray = spawn_ray(hit->p, hit->n_geo, s->wi);
     }
   }
-  return sum / static_cast<double>(gather_rays_);
+  return sum * inv_n;
 }
 
-PhotonIntegrator::Parts PhotonIntegrator::radiance(const Ray& ray, Pcg32& rng,
-                                                   uint64_t* rays) const {
+PhotonIntegrator::Parts PhotonIntegrator::radiance(const Ray& ray, Pcg32& rng, uint64_t* rays,
+                                                   Color* lpe_out) const {
   Parts parts;
-  const std::optional<VisiblePoint> v = trace_to_visible_point(*scene_, *accel_, *lights_, ray, rng,
-                                                               max_depth_, &parts.emitted, rays);
+  if (!lpe_.automaton) lpe_out = nullptr;
+  EyeChain eye{lpe_.automaton.get(), 0};
+  const EmissionCallback on_emission = [&](int bounces, const Color& le) {
+    eye.specular = bounces;
+    eye.add(eye.light(), le, lpe_out);
+  };
+  const std::optional<VisiblePoint> v =
+      trace_to_visible_point(*scene_, *accel_, *lights_, ray, rng, max_depth_, &parts.emitted, rays,
+                             lpe_out ? &on_emission : nullptr);
   if (!v) return parts;
+  eye.specular = v->specular_bounces;
   thread_local std::vector<PhotonNeighbor> scratch;
+  // The light reflected at v by photons of `map`: beauty into *out, layers by photon state.
+  const auto estimate = [&](const PhotonMap& map, Color* out) {
+    if (!lpe_out) {
+      *out = v->beta *
+             radiance_estimate(map, estimate_, v->hit.p, v->n_side, v->wo, *v->bsdf, &scratch);
+      return;
+    }
+    for_each_estimate_photon(
+        map, estimate_, v->hit.p, v->n_side, &scratch, [&](const Photon& ph, double w) {
+          const Vec3 wi(ph.wi);
+          const Color f = v->bsdf->eval(v->wo, wi);
+          const Color scale = v->beta * Color(ph.power) * w;
+          *out += f * scale;
+          eye.add_lobes(ph.state, lobes_of(*v->bsdf, v->wo, wi, f), scale, lpe_out);
+        });
+  };
   if (direct_visualisation_) {
-    parts.indirect = v->beta * radiance_estimate(maps_.global, estimate_, v->hit.p, v->n_side,
-                                                 v->wo, *v->bsdf, &scratch);
+    estimate(maps_.global, &parts.indirect);
     return parts;
   }
-  parts.direct = v->beta * direct_lighting(*scene_, *accel_, *lights_, *v, rng, rays);
-  parts.caustic = v->beta * radiance_estimate(maps_.caustic, estimate_, v->hit.p, v->n_side, v->wo,
-                                              *v->bsdf, &scratch);
-  if (max_depth_ >= 2) parts.indirect = v->beta * gather(*v, rng, rays);
+  const BsdfLobes direct = direct_lighting(*accel_, *lights_, *v, rng, rays);
+  parts.direct = v->beta * direct.sum();
+  if (lpe_out) eye.add_lobes(eye.light(), direct, v->beta, lpe_out);
+  estimate(maps_.caustic, &parts.caustic);
+  if (max_depth_ >= 2) parts.indirect = v->beta * gather(*v, rng, rays, lpe_out);
   return parts;
 }
 
 void PhotonIntegrator::render(Film& film, RenderControl& control) {
   const int width = film.width();
   const uint64_t seed = scene_->render.seed;
+  const size_t layers = lpe_.layer_count;
   run_tiled_passes(film, control, [&](const Tile& tile, int pass) {
     uint64_t rays = 0;
+    std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x) {
         Pcg32 rng;
         const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width, pass, &rng);
-        Color L = radiance(ray, rng, &rays).sum();
-        if (!is_finite(L)) L = Color(0.0);
+        if (lpe_.automaton) lpe_out.fill(Color(0.0));
+        Color L = radiance(ray, rng, &rays, lpe_.automaton ? lpe_out.data() : nullptr).sum();
+        if (lpe_.filter_paths) L = lpe_out[lpe_.paths_index()];  // --paths: only its paths
+        bool ok = is_finite(L);
+        for (size_t i = 0; i < layers; ++i) ok = ok && is_finite(lpe_out[i]);
+        if (!ok) {
+          L = Color(0.0);
+          lpe_out.fill(Color(0.0));
+        }
         film.add_sample(x, y, L);
+        for (size_t i = 0; i < layers; ++i) film.add_layer_sample(x, y, i, lpe_out[i]);
       }
     control.rays_traced += rays;
   });

@@ -12,6 +12,10 @@
 // the global map's estimate at the first non-specular hit instead (the seed's "direct
 // visualisation"), with no gathering.
 //
+// Light path expressions (--paths, --lpe): photons carry the automaton's state from the light;
+// the eye side appends the rest (integrators/photon_lpe.h). The irradiance cache, which merges
+// photons of different paths, is not used then.
+//
 // Settings (render.photon): count, caustic_count, k, max_radius, filter, cone_k, gather_rays,
 // irradiance_cache, mode; render.max_depth bounds photon and eye paths.
 #pragma once
@@ -21,6 +25,7 @@
 #include "candela/camera/camera.h"
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
+#include "candela/integrators/lpe_setup.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/photon/density_estimate.h"
 #include "candela/photon/eye_path.h"
@@ -41,12 +46,14 @@ class PhotonIntegrator : public Integrator {
     Color emitted{0.0}, direct{0.0}, caustic{0.0}, indirect{0.0};
     Color sum() const { return emitted + direct + caustic + indirect; }
   };
-  Parts radiance(const Ray& ray, Pcg32& rng, uint64_t* rays) const;
+  // With light path expressions and lpe_out non-null, lpe_out[i] receives the part whose path
+  // matches expression i (the layers in order, then --paths), as in PathIntegrator::radiance.
+  Parts radiance(const Ray& ray, Pcg32& rng, uint64_t* rays, Color* lpe_out = nullptr) const;
   const PhotonMaps& maps() const { return maps_; }
   const EstimateOptions& estimate_options() const { return estimate_; }
 
  private:
-  Color gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays) const;
+  Color gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays, Color* lpe_out) const;
   Color global_radiance(const Hit& hit, const Vec3& wo, const Bsdf& bsdf) const;
 
   const Scene* scene_ = nullptr;
@@ -60,6 +67,7 @@ class PhotonIntegrator : public Integrator {
   int gather_rays_ = 16;
   bool direct_visualisation_ = false;
   bool irradiance_cache_ = true;
+  RenderExpressions lpe_;
 };
 
 }  // namespace candela

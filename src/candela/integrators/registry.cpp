@@ -34,11 +34,11 @@ const std::vector<IntegratorInfo>& integrator_registry() {
       {"photon",
        "Photon mapping: global and caustic maps (L (S|D)* D), k-NN radiance estimate, direct "
        "light by ray tracing, final gathering (seed chapter 6.5.4; Jensen 2001)",
-       photon_settings_schema(), [] { return std::make_unique<PhotonIntegrator>(); }},
+       photon_settings_schema(), [] { return std::make_unique<PhotonIntegrator>(); }, false, true},
       {"sppm",
        "Stochastic progressive photon mapping: visible points, photon passes, shared radius "
        "reduction; consistent (Hachisuka & Jensen 2009)",
-       sppm_settings_schema(), [] { return std::make_unique<SppmIntegrator>(); }, false, false,
+       sppm_settings_schema(), [] { return std::make_unique<SppmIntegrator>(); }, false, true,
        false},
   };
   return registry;

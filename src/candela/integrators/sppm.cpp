@@ -1,10 +1,12 @@
 #include "candela/integrators/sppm.h"
 
+#include <array>
 #include <limits>
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/integrators/photon_lpe.h"
 #include "candela/photon/photon_tracer.h"
 #include "candela/photon/point_grid.h"
 #include "candela/render/render_loop.h"
@@ -38,6 +40,8 @@ void SppmIntegrator::prepare(const Scene& scene) {
     const double r = b.empty() ? 1.0 : 0.5 * glm::length(b.hi - b.lo);
     initial_radius_ = 0.01 * (r > 0.0 && std::isfinite(r) ? r : 1.0);
   }
+  lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kLightToEye);
+  expressions_ = lpe_.expressions.size();
   if (lights_->empty()) log_warning("sppm: the scene has no lights; the image will be black");
 }
 
@@ -56,9 +60,21 @@ void SppmIntegrator::camera_pass(int pass, RenderControl& control) {
         Pcg32 rng;
         const Ray ray = progressive_camera_ray(*camera_, seed, x, y, width_, pass, &rng);
         Color L(0.0);
-        px.vp = trace_to_visible_point(*scene_, *accel_, *lights_, ray, rng, max_depth_, &L, &rays);
-        if (px.vp && max_depth_ >= 1)
-          L += px.vp->beta * direct_lighting(*scene_, *accel_, *lights_, *px.vp, rng, &rays);
+        const size_t index = static_cast<size_t>(y) * width_ + x;
+        Color* out = expressions_ ? &lpe_direct_[index * expressions_] : nullptr;
+        EyeChain eye{lpe_.automaton.get(), 0};
+        const EmissionCallback on_emission = [&](int bounces, const Color& le) {
+          eye.specular = bounces;
+          eye.add(eye.light(), le, out);
+        };
+        px.vp = trace_to_visible_point(*scene_, *accel_, *lights_, ray, rng, max_depth_, &L, &rays,
+                                       out ? &on_emission : nullptr);
+        if (px.vp && max_depth_ >= 1) {
+          const BsdfLobes direct = direct_lighting(*accel_, *lights_, *px.vp, rng, &rays);
+          L += px.vp->beta * direct.sum();
+          eye.specular = px.vp->specular_bounces;
+          if (out) eye.add_lobes(eye.light(), direct, px.vp->beta, out);
+        }
         if (is_finite(L)) px.direct += L;
       }
     control.rays_traced += rays;
@@ -81,8 +97,10 @@ void SppmIntegrator::photon_pass(int pass, RenderControl& control) {
   // image does not depend on the schedule.
   struct Contribution {
     uint32_t pixel;
+    uint32_t expression;  // kBeauty, or the expression whose tau it adds to
     Color phi;
   };
+  constexpr uint32_t kBeauty = ~0u;
   constexpr uint64_t kChunk = 4096;
   const uint64_t chunks = (photons_per_pass_ + kChunk - 1) / kChunk;
   std::vector<std::vector<Contribution>> parts(chunks);
@@ -95,26 +113,44 @@ void SppmIntegrator::photon_pass(int pass, RenderControl& control) {
     uint64_t rays = 0;
     for (uint64_t i = begin; i < end; ++i) {
       Pcg32 rng(hash_combine(seed, i), seed);
-      trace_photon_path(context, rng, max_depth_, [&](const PhotonEvent& e) {
-        ++rays;
-        // The first hit is direct light, which the camera pass samples; delta surfaces hold no
-        // visible points.
-        if (e.depth == 0 || e.bsdf.is_delta_only()) return true;
-        for (const uint32_t k : grid.candidates(e.hit.p)) {
-          const PixelState& px = pixels_[k];
-          const Vec3 d = px.vp->hit.p - e.hit.p;
-          if (glm::dot(d, d) >= px.radius * px.radius) continue;
-          if (glm::dot(px.vp->n_side, e.n_side) < normal_cos_) continue;
-          const Color f = px.vp->bsdf->eval(px.vp->wo, e.wi);
-          if (!is_black(f)) out.push_back({k, f * e.power});
-        }
-        return true;
-      });
+      trace_photon_path(
+          context, rng, max_depth_,
+          [&](const PhotonEvent& e) {
+            ++rays;
+            // The first hit is direct light, which the camera pass samples; delta surfaces hold no
+            // visible points.
+            if (e.depth == 0 || e.bsdf.is_delta_only()) return true;
+            for (const uint32_t k : grid.candidates(e.hit.p)) {
+              const PixelState& px = pixels_[k];
+              const Vec3 d = px.vp->hit.p - e.hit.p;
+              if (glm::dot(d, d) >= px.radius * px.radius) continue;
+              if (glm::dot(px.vp->n_side, e.n_side) < normal_cos_) continue;
+              const Color f = px.vp->bsdf->eval(px.vp->wo, e.wi);
+              if (is_black(f)) continue;
+              out.push_back({k, kBeauty, f * e.power});
+              if (!lpe_.automaton) continue;
+              // The photon's state, the visible point's lobe, the eye chain: one entry per
+              // expression that accepts (without the visible point's beta, applied at the update).
+              std::array<Color, lpe::Automaton::kMaxExpressions> parts;
+              parts.fill(Color(0.0));
+              const EyeChain eye{lpe_.automaton.get(), px.vp->specular_bounces};
+              eye.add_lobes(e.state, lobes_of(*px.vp->bsdf, px.vp->wo, e.wi, f), e.power,
+                            parts.data());
+              for (size_t i = 0; i < expressions_; ++i)
+                if (!is_black(parts[i])) out.push_back({k, static_cast<uint32_t>(i), parts[i]});
+            }
+            return true;
+          },
+          lpe_.automaton.get());
     }
     control.rays_traced += rays;
   });
   for (const auto& part : parts)
     for (const Contribution& c : part) {
+      if (c.expression != kBeauty) {
+        lpe_phi_[c.pixel * expressions_ + c.expression] += c.phi;
+        continue;
+      }
       pixels_[c.pixel].phi += c.phi;
       ++pixels_[c.pixel].m;
     }
@@ -128,6 +164,9 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
   pixels_.assign(static_cast<size_t>(width_) * height_, PixelState{});
   for (PixelState& p : pixels_) p.radius = initial_radius_;
   photons_emitted_ = 0;
+  lpe_direct_.assign(pixels_.size() * expressions_, Color(0.0));
+  lpe_tau_ = lpe_direct_;
+  lpe_phi_ = lpe_direct_;
   control.samples_total = static_cast<uint64_t>(control.spp) * pixels_.size();
   for (int pass = 0; pass < control.spp; ++pass) {
     if (control.cancel || (pass > 0 && control.out_of_time())) break;
@@ -140,19 +179,35 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
     const double inv_emitted = 1.0 / static_cast<double>(photons_emitted_);
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) {
-        PixelState& p = pixels_[static_cast<size_t>(y) * width_ + x];
+        const size_t index = static_cast<size_t>(y) * width_ + x;
+        PixelState& p = pixels_[index];
+        Color* tau = expressions_ ? &lpe_tau_[index * expressions_] : nullptr;
+        Color* phi = expressions_ ? &lpe_phi_[index * expressions_] : nullptr;
         if (p.m > 0) {
           const double n_new = p.n + alpha_ * p.m;
           const double r_new = p.radius * std::sqrt(n_new / (p.n + p.m));
-          p.tau = (p.tau + p.vp->beta * p.phi) * ((r_new * r_new) / (p.radius * p.radius));
+          const double shrink = (r_new * r_new) / (p.radius * p.radius);
+          p.tau = (p.tau + p.vp->beta * p.phi) * shrink;
+          for (size_t i = 0; i < expressions_; ++i)
+            tau[i] = (tau[i] + p.vp->beta * phi[i]) * shrink;
           p.n = n_new;
           p.radius = r_new;
         }
         p.phi = Color(0.0);
         p.m = 0;
-        const Color L = p.direct / static_cast<double>(pass + 1) +
-                        p.tau * (inv_emitted / (kPi * p.radius * p.radius));
-        film.set_pixel(x, y, is_finite(L) ? L : Color(0.0), static_cast<uint32_t>(pass + 1));
+        for (size_t i = 0; i < expressions_; ++i) phi[i] = Color(0.0);
+        const double passes = static_cast<double>(pass + 1);
+        const double density = inv_emitted / (kPi * p.radius * p.radius);
+        const auto finite = [](const Color& c) { return is_finite(c) ? c : Color(0.0); };
+        Color L = p.direct / passes + p.tau * density;
+        if (lpe_.filter_paths) {
+          const size_t k = index * expressions_ + lpe_.paths_index();
+          L = lpe_direct_[k] / passes + lpe_tau_[k] * density;  // --paths: only its paths
+        }
+        film.set_pixel(x, y, finite(L), static_cast<uint32_t>(pass + 1));
+        for (size_t i = 0; i < lpe_.layer_count; ++i)
+          film.set_layer_pixel(
+              x, y, i, finite(lpe_direct_[index * expressions_ + i] / passes + tau[i] * density));
       }
     control.samples_done += pixels_.size();
   }

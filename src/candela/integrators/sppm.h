@@ -9,6 +9,9 @@
 // R -> 0 and N -> infinity together, so the estimate is consistent: its error goes to zero with
 // passes (alpha = 2/3 by default, the rate analysed by Knaus & Zwicker 2011).
 //
+// Light path expressions (--paths, --lpe): photons carry the automaton's state; each expression
+// keeps its own tau with the pixel's shared radius (integrators/photon_lpe.h).
+//
 // Settings (render.sppm): photons (per pass), radius (initial; 0: 1 % of the scene's
 // bounding-sphere radius), alpha. render.spp is the number of passes; --time runs passes until
 // the time is used. Not resumable: the per-pixel statistics are not in checkpoints.
@@ -20,6 +23,7 @@
 #include "candela/camera/camera.h"
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
+#include "candela/integrators/lpe_setup.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/photon/eye_path.h"
 
@@ -62,6 +66,10 @@ class SppmIntegrator : public Integrator {
   int width_ = 0, height_ = 0;
   std::vector<PixelState> pixels_;
   uint64_t photons_emitted_ = 0;
+  // Light path expressions: per pixel and expression (pixel-major), the direct sum, tau, phi.
+  RenderExpressions lpe_;
+  size_t expressions_ = 0;
+  std::vector<Color> lpe_direct_, lpe_tau_, lpe_phi_;
 };
 
 }  // namespace candela

@@ -26,7 +26,6 @@ double filter_weight(const EstimateOptions& o, double d2, double r) {
   return 0.0;
 }
 
-
 Color radiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
                         const Vec3& n_side, const Vec3& wo, const Bsdf& bsdf,
                         std::vector<PhotonNeighbor>* scratch) {
@@ -41,7 +40,7 @@ Color irradiance_estimate(const PhotonMap& map, const EstimateOptions& o, const 
                           const Vec3& n_side, std::vector<PhotonNeighbor>* scratch) {
   Color sum(0.0);
   for_each_estimate_photon(map, o, x, n_side, scratch,
-         [&](const Photon& ph, double w) { sum += Color(ph.power) * w; });
+                           [&](const Photon& ph, double w) { sum += Color(ph.power) * w; });
   return sum;
 }
 

@@ -4,7 +4,8 @@ namespace candela {
 
 std::optional<VisiblePoint> trace_to_visible_point(const Scene& scene, const Accel& accel,
                                                    const LightSampler& lights, Ray ray, Pcg32& rng,
-                                                   int max_depth, Color* L, uint64_t* rays) {
+                                                   int max_depth, Color* L, uint64_t* rays,
+                                                   const EmissionCallback* on_emission) {
   Color beta(1.0);
   Vec3 prev_p = ray.origin;
   for (int depth = 0;; ++depth) {

@@ -17,6 +17,7 @@
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
 #include "film_stats.h"
+#include "render_util.h"
 
 namespace candela {
 namespace {
@@ -24,21 +25,8 @@ namespace {
 using test::region_estimate;
 using test::RegionEstimate;
 
-struct Rendered {
-  std::unique_ptr<Scene> scene;
-  RenderResult result;
-  const Film& film() const { return *result.film; }
-};
-
-Rendered render(const std::string& json, const std::vector<std::string>& sets = {},
-                std::optional<std::string> integrator = std::nullopt) {
-  auto scene = std::make_unique<Scene>(load_scene_from_string(json, "test.json"));
-  if (integrator) scene->render.integrator = *integrator;
-  for (const std::string& s : sets) apply_setting_override(*scene, s);
-  RenderControl control;
-  RenderResult result = render_scene(*scene, control);
-  return Rendered{std::move(scene), std::move(result)};
-}
+using test::render_json;
+using test::Rendered;
 
 // |estimate - expected| within 5 standard errors, per channel. The standard error must be
 // positive unless the estimator is exact (then 1e-9 relative).
@@ -82,7 +70,7 @@ bool inside_disk(int x, int y) {
 
 TEST(PathFurnace, ConvexSphereReflectsItsAlbedo) {
   for (double a : {0.5, 0.18}) {
-    const Rendered r = render(furnace_scene(a, 64));
+    const Rendered r = render_json(furnace_scene(a, 64));
     const RegionEstimate e = region_estimate(r.film(), 0, 0, 32, 32, inside_disk);
     ASSERT_GT(e.pixels, 200);
     expect_within_5_se(e, Color(a), "furnace (mis)");
@@ -92,7 +80,7 @@ TEST(PathFurnace, ConvexSphereReflectsItsAlbedo) {
 
 TEST(PathFurnace, CosineSamplingAloneIsExact) {
   // FORMULAS.md section 5: with cosine sampling f cos / pdf = rho, so each path is exactly a.
-  const Rendered r = render(furnace_scene(0.5, 4), {"path.strategy=bsdf"});
+  const Rendered r = render_json(furnace_scene(0.5, 4), {"path.strategy=bsdf"});
   for (int y = 0; y < 32; ++y)
     for (int x = 0; x < 32; ++x) {
       if (!inside_disk(x, y)) continue;
@@ -116,7 +104,7 @@ std::string closed_sphere(double le, double a, int max_depth, int spp) {
 TEST(PathClosedSphere, NeumannSeriesSumsToLeOverOneMinusAlbedo) {
   const struct { double le, a, expected; } cases[] = {{1, 0.5, 2}, {1, 0.8, 5}, {0.5, 0.9, 5}};
   for (const auto& c : cases) {
-    const Rendered r = render(closed_sphere(c.le, c.a, -1, 64));
+    const Rendered r = render_json(closed_sphere(c.le, c.a, -1, 64));
     const RegionEstimate e = region_estimate(r.film(), 0, 0, 16, 16);
     expect_within_5_se(e, Color(c.expected), fmt::format("Le {} a {}", c.le, c.a).c_str());
     EXPECT_LT(e.standard_error.r, 0.01 * c.expected);
@@ -126,11 +114,11 @@ TEST(PathClosedSphere, NeumannSeriesSumsToLeOverOneMinusAlbedo) {
 TEST(PathClosedSphere, DepthLimitTruncatesTheSeries) {
   const double expected[] = {1, 1.5, 1.75, 1.875, 1.9375};  // FORMULAS.md, Le 1, a 0.5
   for (int k = 0; k <= 4; ++k) {
-    const Rendered mis = render(closed_sphere(1, 0.5, k, 16));
+    const Rendered mis = render_json(closed_sphere(1, 0.5, k, 16));
     expect_within_5_se(region_estimate(mis.film(), 0, 0, 16, 16), Color(expected[k]),
                        fmt::format("mis, max_depth {}", k).c_str());
     // BSDF sampling alone: every bounce hits the sphere with weight a, so the sum is exact.
-    const Rendered bsdf = render(closed_sphere(1, 0.5, k, 2), {"path.strategy=bsdf"});
+    const Rendered bsdf = render_json(closed_sphere(1, 0.5, k, 2), {"path.strategy=bsdf"});
     EXPECT_NEAR(bsdf.film().pixel(7, 9).r, expected[k], 1e-12) << "bsdf, max_depth " << k;
   }
 }
@@ -153,12 +141,12 @@ TEST(PathPointLightInSphere, DirectAndTotalRadianceMatchTheClosedForm) {
     double i, r, rho, direct, total;
   } cases[] = {{1, 1, 0.5, 0.159155, 0.318310}, {10, 2, 0.8, 0.636620, 3.18310}};
   for (const auto& c : cases) {
-    const Rendered d = render(lit_sphere(c.i, c.r, c.rho, 1, 1));
+    const Rendered d = render_json(lit_sphere(c.i, c.r, c.rho, 1, 1));
     for (int y = 0; y < 16; ++y)
       for (int x = 0; x < 16; ++x)
         ASSERT_NEAR(d.film().pixel(x, y).r, c.rho * c.i / (kPi * c.r * c.r), 1e-9);
     EXPECT_NEAR(d.film().pixel(3, 3).r, c.direct, 1e-6);
-    const Rendered t = render(lit_sphere(c.i, c.r, c.rho, -1, 256));
+    const Rendered t = render_json(lit_sphere(c.i, c.r, c.rho, -1, 256));
     const RegionEstimate e = region_estimate(t.film(), 0, 0, 16, 16);
     expect_within_5_se(e, Color(c.rho * c.i / (kPi * c.r * c.r * (1.0 - c.rho))), "total");
     EXPECT_NEAR(e.mean.r, c.total, 5.0 * e.standard_error.r + 1e-6 * c.total);  // FORMULAS.md
@@ -183,7 +171,7 @@ const char* kParallelPlates = R"({
 
 TEST(PathParallelPlates, ReceiverMeanIsRhoTimesTheFormFactor) {
   for (const char* strategy : {"mis", "light", "bsdf"}) {
-    const Rendered r = render(kParallelPlates, {fmt::format("path.strategy={}", strategy)});
+    const Rendered r = render_json(kParallelPlates, {fmt::format("path.strategy={}", strategy)});
     const RegionEstimate e = region_estimate(r.film(), 0, 0, 32, 32);
     expect_within_5_se(e, Color(0.0999124), strategy);
     // The bound is tight enough to mean something (BSDF sampling of a small light is noisier).
@@ -244,8 +232,8 @@ const char* kPointLitDiffuse = R"({
     {"type": "sphere", "center": [0.8, 0.5, 0.5], "radius": 0.5, "material": "shiny"}]})";
 
 TEST(PathAgreement, DirectLightingEqualsLocalBrdfPerBlock) {
-  const Rendered path = render(kPointLitDiffuse);
-  const Rendered local = render(kPointLitDiffuse, {}, "local");
+  const Rendered path = render_json(kPointLitDiffuse);
+  const Rendered local = render_json(kPointLitDiffuse, {}, "local");
   int blocks = 0;
   for (int by = 0; by < 48; by += 8)
     for (int bx = 0; bx < 48; bx += 8) {
@@ -273,9 +261,9 @@ TEST(PathStrategies, MisLightAndBsdfSamplingAgreePerBlock) {
       {"type": "quad", "vertices": [[-3, 0, -3], [-3, 0, 3], [3, 0, 3], [3, 0, -3]], "material": "floor"},
       {"type": "sphere", "center": [0, 0.7, 0], "radius": 0.7, "material": "metal"},
       {"type": "quad", "vertices": [[-1, 2.5, -1], [1, 2.5, -1], [1, 2.5, 1], [-1, 2.5, 1]], "material": "lamp"}]})";
-  const Rendered mis = render(scene);
+  const Rendered mis = render_json(scene);
   for (const char* other : {"light", "bsdf"}) {
-    const Rendered r = render(scene, {fmt::format("path.strategy={}", other)});
+    const Rendered r = render_json(scene, {fmt::format("path.strategy={}", other)});
     for (int by = 0; by < 32; by += 8)
       for (int bx = 0; bx < 32; bx += 8) {
         const RegionEstimate a = region_estimate(mis.film(), bx, by, bx + 8, by + 8);

@@ -19,6 +19,7 @@
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
 #include "film_stats.h"
+#include "render_util.h"
 
 namespace candela {
 namespace {
@@ -26,23 +27,12 @@ namespace {
 using test::region_estimate;
 using test::RegionEstimate;
 
-struct Rendered {
-  std::unique_ptr<Scene> scene;
-  RenderResult result;
-  const Film& film() const { return *result.film; }
-  const RadiosityIntegrator& radiosity() const {
-    return dynamic_cast<const RadiosityIntegrator&>(*result.prepared);
-  }
-};
+using test::expect_agreement;
+using test::render;
+using test::Rendered;
 
-Rendered render(std::unique_ptr<Scene> scene, const std::string& integrator, int spp,
-                const std::vector<std::string>& sets = {}) {
-  scene->render.integrator = integrator;
-  for (const std::string& s : sets) apply_setting_override(*scene, s);
-  RenderControl control;
-  control.spp = spp;
-  RenderResult result = render_scene(*scene, control);
-  return Rendered{std::move(scene), std::move(result)};
+const RadiosityIntegrator& radiosity_of(const Rendered& r) {
+  return dynamic_cast<const RadiosityIntegrator&>(*r.result.prepared);
 }
 std::unique_ptr<Scene> cornell(int size) {
   auto scene = std::make_unique<Scene>(
@@ -54,35 +44,6 @@ std::unique_ptr<Scene> from_json(const std::string& json) {
   return std::make_unique<Scene>(load_scene_from_string(json, "test.json"));
 }
 
-// Image mean within 1 % and every 8 x 8 block within 3 %, each plus 5 standard errors of the
-// difference (both films' per-pixel variances).
-void expect_agreement(const Film& reference, const Film& film, const char* what) {
-  const RegionEstimate a = test::image_estimate(reference), b = test::image_estimate(film);
-  std::printf("%s: mean (%.6f, %.6f, %.6f) vs path (%.6f, %.6f, %.6f)\n", what, b.mean.r, b.mean.g,
-              b.mean.b, a.mean.r, a.mean.g, a.mean.b);
-  for (int c = 0; c < 3; ++c)
-    EXPECT_NEAR(b.mean[c], a.mean[c],
-                0.01 * a.mean[c] + 5.0 * std::hypot(a.standard_error[c], b.standard_error[c]))
-        << what << " image mean, channel " << c;
-  double worst = 0.0, worst_se = 0.0;
-  for (int by = 0; by < film.height(); by += 8)
-    for (int bx = 0; bx < film.width(); bx += 8) {
-      const RegionEstimate p = region_estimate(reference, bx, by, bx + 8, by + 8);
-      const RegionEstimate r = region_estimate(film, bx, by, bx + 8, by + 8);
-      for (int c = 0; c < 3; ++c) {
-        const double se = std::hypot(p.standard_error[c], r.standard_error[c]);
-        EXPECT_NEAR(r.mean[c], p.mean[c], 0.03 * p.mean[c] + 5.0 * se)
-            << what << " block " << bx << "," << by << " channel " << c;
-        if (p.mean[c] > 0 && std::abs(r.mean[c] / p.mean[c] - 1) > worst) {
-          worst = std::abs(r.mean[c] / p.mean[c] - 1);
-          worst_se = se / p.mean[c];
-        }
-      }
-    }
-  std::printf("%s: largest block difference %.2f %% (standard error of the difference %.2f %%)\n",
-              what, 100 * worst, 100 * worst_se);
-}
-
 TEST(RadiosityCornellBox, AgreesWithPathInImageAndBlockMeans) {
   set_log_level(LogLevel::kWarning);
   const Rendered path = render(cornell(64), "path", 512);
@@ -90,13 +51,13 @@ TEST(RadiosityCornellBox, AgreesWithPathInImageAndBlockMeans) {
   const Rendered full = render(cornell(64), "radiosity", 16,
                                {"radiosity.method=full", "radiosity.patches=3000",
                                 "radiosity.display=final_gather", "radiosity.final_gather=64"});
-  EXPECT_EQ(full.radiosity().stats().method, "full");
+  EXPECT_EQ(radiosity_of(full).stats().method, "full");
   expect_agreement(path.film(), full.film(), "full, 3000 patches, final gather");
   // Hierarchical, 30 000 patches.
   const Rendered hr = render(cornell(64), "radiosity", 16,
                              {"radiosity.method=hierarchical", "radiosity.patches=30000",
                               "radiosity.display=final_gather", "radiosity.final_gather=64"});
-  const RadiosityStats& s = hr.radiosity().stats();
+  const RadiosityStats& s = radiosity_of(hr).stats();
   EXPECT_EQ(s.method, "hierarchical");
   EXPECT_GE(s.patches, 30000);
   EXPECT_TRUE(s.converged);
@@ -198,7 +159,7 @@ TEST(RadiosityLights, PointLightInsideAClosedSphere) {
   const Rendered out =
       render(from_json(json), "radiosity", 1,
              {"radiosity.patches=2000", "radiosity.tolerance=1e-9", "radiosity.direct_samples=16"});
-  const RadiosityIntegrator& rad = out.radiosity();
+  const RadiosityIntegrator& rad = radiosity_of(out);
   double area = 0.0, sum = 0.0, inside_area = 0.0;
   for (int i = 0; i < rad.mesh().leaf_count(); ++i) {
     const Element& e = rad.mesh().element(rad.mesh().leaves()[static_cast<size_t>(i)]);
@@ -225,7 +186,7 @@ TEST(RadiosityExport, PlyHoldsEveryPatchWithItsRadiosity) {
   auto scene = cornell(16);
   const Rendered r = render(std::move(scene), "radiosity", 1,
                             {"radiosity.patches=300", fmt::format("radiosity.export={}", file)});
-  const RadiosityIntegrator& rad = r.radiosity();
+  const RadiosityIntegrator& rad = radiosity_of(r);
   std::ifstream in(file, std::ios::binary);
   ASSERT_TRUE(in);
   std::string line;

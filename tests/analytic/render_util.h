@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,17 @@ inline Rendered render(std::unique_ptr<Scene> scene, const std::string& integrat
   for (const std::string& s : sets) apply_setting_override(*scene, s);
   RenderControl control;
   control.spp = spp;
+  RenderResult result = render_scene(*scene, control);
+  return Rendered{std::move(scene), std::move(result)};
+}
+
+// A scene given as JSON text, with --set overrides and optionally another integrator.
+inline Rendered render_json(const std::string& json, const std::vector<std::string>& sets = {},
+                            std::optional<std::string> integrator = std::nullopt) {
+  auto scene = std::make_unique<Scene>(load_scene_from_string(json, "test.json"));
+  if (integrator) scene->render.integrator = *integrator;
+  for (const std::string& s : sets) apply_setting_override(*scene, s);
+  RenderControl control;
   RenderResult result = render_scene(*scene, control);
   return Rendered{std::move(scene), std::move(result)};
 }

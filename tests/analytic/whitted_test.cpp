@@ -13,6 +13,7 @@
 #include "candela/materials/fresnel.h"
 #include "candela/render/render_job.h"
 #include "candela/scene/scene_json.h"
+#include "render_util.h"
 
 #include <nlohmann/json.hpp>
 
@@ -20,20 +21,8 @@ namespace candela {
 namespace {
 
 // The scene outlives the prepared integrator, which refers to it.
-struct Rendered {
-  std::unique_ptr<Scene> scene;
-  RenderResult result;
-};
-
-Rendered render(const std::string& json, const std::vector<std::string>& sets = {},
-                std::optional<std::string> integrator = std::nullopt) {
-  auto scene = std::make_unique<Scene>(load_scene_from_string(json, "test.json"));
-  if (integrator) scene->render.integrator = *integrator;
-  for (const std::string& s : sets) apply_setting_override(*scene, s);
-  RenderControl control;
-  RenderResult result = render_scene(*scene, control);
-  return Rendered{std::move(scene), std::move(result)};
-}
+using test::render_json;
+using test::Rendered;
 
 TEST(Refraction, SnellsLawAndPlaneOfIncidenceOn100kRandomCases) {
   Pcg32 rng(17, 5);
@@ -122,7 +111,7 @@ TEST(WhittedClosedForms, MirrorFacingAnEmitterGivesReflectanceTimesRadiance) {
          {"type": "quad", "vertices": [[-5, -5, 2], [-5, 5, 2], [5, 5, 2], [5, -5, 2]], "material": "lamp"})",
       "");
   for (const char* model : {"opengl", "brdf"}) {
-    const Rendered r = render(json, {fmt::format("whitted.model={}", model)});
+    const Rendered r = render_json(json, {fmt::format("whitted.model={}", model)});
     const Color c = r.result.film->pixel(1, 1);
     EXPECT_NEAR(c.r, 0.9 * 0.8, 1e-12) << model;
     EXPECT_NEAR(c.g, 0.5 * 0.6, 1e-12) << model;
@@ -146,7 +135,7 @@ std::string mirrors(double r, double le, int max_depth, double min_weight) {
 TEST(WhittedClosedForms, DepthLimitTruncatesTheGeometricSeriesBetweenTwoMirrors) {
   const double r = 0.5, le = 0.1;
   for (int depth = 1; depth <= 12; ++depth) {
-    const Color c = render(mirrors(r, le, depth, 0.0)).result.film->pixel(1, 1);
+    const Color c = render_json(mirrors(r, le, depth, 0.0)).result.film->pixel(1, 1);
     const double expected = le * (1.0 - std::pow(r, depth)) / (1.0 - r);
     EXPECT_NEAR(c.g, expected, 1e-12) << "max_depth " << depth;
   }
@@ -155,10 +144,10 @@ TEST(WhittedClosedForms, DepthLimitTruncatesTheGeometricSeriesBetweenTwoMirrors)
 TEST(WhittedClosedForms, MinWeightCutsBranchesBelowTheThreshold) {
   // Weights of the chain are r^k = 1, 0.5, 0.25, 0.125, 0.0625, ...: with min_weight 0.1 the
   // rays of weight < 0.1 are not traced, leaving 1 + 0.5 + 0.25 + 0.125.
-  const Color c = render(mirrors(0.5, 0.1, 64, 0.1)).result.film->pixel(1, 1);
+  const Color c = render_json(mirrors(0.5, 0.1, 64, 0.1)).result.film->pixel(1, 1);
   EXPECT_NEAR(c.g, 0.1 * 1.875, 1e-12);
   // And the default (1e-3) stops after r^k < 1e-3: k = 0..9 (0.5^9 = 0.00195, 0.5^10 < 1e-3).
-  const Color d = render(mirrors(0.5, 0.1, 64, 1e-3)).result.film->pixel(1, 1);
+  const Color d = render_json(mirrors(0.5, 0.1, 64, 1e-3)).result.film->pixel(1, 1);
   EXPECT_NEAR(d.g, 0.1 * (1.0 - std::pow(0.5, 10)) / 0.5, 1e-12);
 }
 
@@ -184,7 +173,7 @@ TEST(WhittedClosedForms, GlassSlabMultipleReflectionSeries) {
           materials, shapes,
           fmt::format(R"(, "max_depth": {}, "whitted": {{"min_weight": 0, "model": "{}"}})", depth,
                       model));
-      const Color c = render(json).result.film->pixel(1, 1);
+      const Color c = render_json(json).result.film->pixel(1, 1);
       const int K = (depth - 3) / 2;
       double series = 0.0;
       for (int k = 0; k <= K; ++k) series += std::pow(F, 2 * k);
@@ -207,7 +196,7 @@ TEST(WhittedClosedForms, BeerLambertInsideTheSlab) {
          {"type": "quad", "vertices": [[-5, -5, -0.1], [-5, 5, -0.1], [5, 5, -0.1], [5, -5, -0.1]], "material": "glass"},
          {"type": "quad", "vertices": [[-9, -9, -1], [9, -9, -1], [9, 9, -1], [-9, 9, -1]], "material": "lamp"})",
       R"(, "max_depth": 3, "whitted": {"min_weight": 0})");
-  const Color c = render(json).result.film->pixel(1, 1);
+  const Color c = render_json(json).result.film->pixel(1, 1);
   EXPECT_NEAR(c.r, le * (1 - F) * (1 - F) * std::exp(-a * 0.2), 1e-12);
   EXPECT_NEAR(c.g, le * (1 - F) * (1 - F), 1e-12);
 }
@@ -232,7 +221,7 @@ TEST(WhittedClosedForms, HighlightSeenInAMirrorUsesTheReflectedRayAsViewer) {
   const Vec3 n(0, -1, 0), l = glm::normalize(Vec3(0, -1, 1)), v(0, -1, 0);
   const double spec = std::pow(glm::dot(n, glm::normalize(l + v)), shininess);
   const double expected = kd * glm::dot(n, l) + ks * spec;
-  EXPECT_NEAR(render(json).result.film->pixel(1, 1).g, expected, 1e-12);
+  EXPECT_NEAR(render_json(json).result.film->pixel(1, 1).g, expected, 1e-12);
 }
 
 // A scene with only local (non-specular) materials: every kind of light and an emitter.
@@ -257,10 +246,10 @@ const char* kLocalScene = R"({
 
 TEST(WhittedAgreement, DepthOneWithoutSpecularEqualsLocalWithShadows) {
   for (const char* model : {"opengl", "brdf"}) {
-    const Rendered w =
-        render(kLocalScene, {fmt::format("whitted.model={}", model), "whitted.area_samples=1"});
-    const Rendered l =
-        render(kLocalScene, {fmt::format("local.model={}", model), "local.shadows=true"}, "local");
+    const Rendered w = render_json(
+        kLocalScene, {fmt::format("whitted.model={}", model), "whitted.area_samples=1"});
+    const Rendered l = render_json(
+        kLocalScene, {fmt::format("local.model={}", model), "local.shadows=true"}, "local");
     int lit_differently = 0;
     for (int y = 0; y < 36; ++y)
       for (int x = 0; x < 48; ++x) {
@@ -286,7 +275,7 @@ TEST(WhittedRayTree, SubtreeSumsEqualThePixel) {
       {"type": "sphere", "center": [0, 0.7, 0], "radius": 0.7, "material": "glass"},
       {"type": "sphere", "center": [-1.5, 0.5, -1.5], "radius": 0.5, "material": "chrome"}]
   })";
-  const Rendered r = render(scene, {"whitted.min_weight=0"});
+  const Rendered r = render_json(scene, {"whitted.min_weight=0"});
   const auto explained = r.result.prepared->explain_pixel(16, 16);
   ASSERT_TRUE(explained.has_value());
   EXPECT_EQ(explained->radiance, r.result.film->pixel(16, 16));

@@ -179,8 +179,22 @@ case $name in
     [ "$(grep -c "DIFFER" "$dir/out.txt")" = 1 ] || fail "expected exactly one DIFFER: $(cat "$dir/out.txt")"
     [ -s "$dir/cmp/diff_path_vs_whitted_lpe2.png" ] || fail "no second difference image: $(ls "$dir/cmp")"
     expect_error 1 "column 5" "expected one of L E D G S" -- compare "$dir/s.json" -i path,whitted --lpe "L D Q E" -o "$dir/cmp"
-    expect_error 1 "--lpe needs at least one integrator that supports light path expressions (whitted, path, radiosity)" -- compare "$dir/s.json" -i local,local --lpe "L D E" -o "$dir/cmp"
+    expect_error 1 "--lpe needs at least one integrator that supports light path expressions (whitted, path, radiosity, photon, sppm)" -- compare "$dir/s.json" -i local,local --lpe "L D E" -o "$dir/cmp"
     expect_error 1 "integrator 'local' does not support light path expressions" "supported by: whitted, path, radiosity" -- render "$dir/s.json" -i local --paths "L D E" -o "$dir/o.png" ;;
+  photon_and_sppm)
+    # Both render from the CLI; sppm refuses --resume and an interrupted sppm writes its image
+    # but no checkpoint; a bad filter names the valid ones.
+    W=32 H=24 scene
+    "$bin" render "$dir/s.json" -i photon --spp 2 --set photon.count=20000 --set photon.caustic_count=0 -o "$dir/p.pfm" > "$dir/out.txt" 2>&1 || fail "photon: $(cat "$dir/out.txt")"
+    [ -s "$dir/p.pfm" ] || fail "no photon image"
+    "$bin" render "$dir/s.json" -i sppm --spp 4 --set sppm.photons=20000 -o "$dir/s.pfm" > "$dir/out.txt" 2>&1 || fail "sppm: $(cat "$dir/out.txt")"
+    [ -s "$dir/s.pfm" ] || fail "no sppm image"
+    "$bin" render "$dir/s.json" -i sppm --spp 100000 --time 1 --set sppm.photons=20000 -o "$dir/t.pfm" > "$dir/out.txt" 2>&1 || fail "sppm --time: $(cat "$dir/out.txt")"
+    [ -s "$dir/t.pfm" ] || fail "no image after the time budget"
+    [ ! -e "$dir/t.pfm.ckpt" ] || fail "sppm wrote a checkpoint"
+    grep -q "cannot resume" "$dir/out.txt" || fail "no note that sppm cannot resume: $(cat "$dir/out.txt")"
+    expect_error 1 "integrator 'sppm' cannot resume from a checkpoint" -- render "$dir/s.json" -i sppm --resume "$dir/x.ckpt" -o "$dir/o.png"
+    expect_error 1 "photon.filter" "cone, box, epanechnikov" -- render "$dir/s.json" -i photon --set photon.filter=gaussian -o "$dir/o.png" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

@@ -9,6 +9,8 @@
 #include "candela/core/log.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
+#include "candela/integrators/lpe_setup.h"
+#include "candela/integrators/monte_carlo_setup.h"
 #include "candela/materials/bsdf.h"
 #include "candela/render/render_loop.h"
 
@@ -119,11 +121,7 @@ thread_local std::vector<PathIntegrator::Labels::Part> PathIntegrator::Labels::n
 
 void PathIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
-  accel_ = std::make_unique<Accel>(scene);
-  camera_ = std::make_unique<Camera>(scene.camera);
-  lights_ = std::make_unique<LightSampler>(scene, accel_->bounds());
-  const int max_depth = scene.render.max_depth.value_or(16);
-  max_depth_ = max_depth < 0 ? std::numeric_limits<int>::max() : max_depth;
+  prepare_monte_carlo(scene, &accel_, &camera_, &lights_, &max_depth_);
   rr_depth_ = static_cast<int>(setting_number(scene, "path", "rr_depth"));
   const std::string strategy = setting_string(scene, "path", "strategy");
   strategy_ = strategy == "light"  ? Strategy::kLight
@@ -131,20 +129,11 @@ void PathIntegrator::prepare(const Scene& scene) {
                                    : Strategy::kMis;
   aovs_ = setting_bool(scene, "path", "aovs");
   // Light path expressions: one automaton for every --lpe layer, then --paths (the last bit).
-  std::vector<lpe::Expression> expressions;
-  for (const auto& [name, text] : scene.render.lpe_layers)
-    expressions.push_back(lpe::Expression::parse(text));
-  layer_count_ = expressions.size();
-  filter_paths_ = !scene.render.paths.empty();
-  if (filter_paths_) expressions.push_back(lpe::Expression::parse(scene.render.paths));
-  // One expression with G makes glossy its own event for all of them (docs/LPE.md).
-  if (std::any_of(expressions.begin(), expressions.end(),
-                  [](const lpe::Expression& e) { return e.uses_glossy(); }))
-    for (lpe::Expression& e : expressions) e.distinguish_glossy();
-  automaton_.reset();
-  if (!expressions.empty())
-    automaton_ =
-        std::make_unique<lpe::Automaton>(expressions, lpe::Automaton::Direction::kEyeToLight);
+  RenderExpressions expressions =
+      compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
+  automaton_ = std::move(expressions.automaton);
+  layer_count_ = expressions.layer_count;
+  filter_paths_ = expressions.filter_paths;
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("path: the OpenGL ambient term is ignored (interreflection is computed instead)");
   if (lights_->empty()) log_warning("path: the scene has no lights; the image will be black");

@@ -5,6 +5,7 @@
 
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/integrators/monte_carlo_setup.h"
 #include "candela/integrators/photon_lpe.h"
 #include "candela/render/render_loop.h"
 
@@ -64,14 +65,8 @@ PhotonMap precompute_irradiance(const PhotonMap& global, const EstimateOptions& 
 
 void PhotonIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
-  accel_ = std::make_unique<Accel>(scene);
-  camera_ = std::make_unique<Camera>(scene.camera);
-  lights_ = std::make_unique<LightSampler>(scene, accel_->bounds());
-  const int max_depth = scene.render.max_depth.value_or(16);
-  max_depth_ = max_depth < 0 ? std::numeric_limits<int>::max() : max_depth;
-  const Bounds3& b = accel_->bounds();
-  double scene_radius = b.empty() ? 1.0 : 0.5 * glm::length(b.hi - b.lo);
-  if (!(scene_radius > 0.0) || !std::isfinite(scene_radius)) scene_radius = 1.0;
+  prepare_monte_carlo(scene, &accel_, &camera_, &lights_, &max_depth_);
+  const double scene_radius = bounding_sphere_radius(accel_->bounds());
 
   estimate_.k = static_cast<int>(setting_number(scene, "photon", "k"));
   estimate_.max_radius = setting_number(scene, "photon", "max_radius");

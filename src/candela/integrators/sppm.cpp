@@ -6,6 +6,7 @@
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/integrators/monte_carlo_setup.h"
 #include "candela/integrators/photon_lpe.h"
 #include "candela/photon/photon_tracer.h"
 #include "candela/photon/point_grid.h"
@@ -27,19 +28,11 @@ std::vector<SettingSpec> sppm_settings_schema() {
 
 void SppmIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
-  accel_ = std::make_unique<Accel>(scene);
-  camera_ = std::make_unique<Camera>(scene.camera);
-  lights_ = std::make_unique<LightSampler>(scene, accel_->bounds());
-  const int max_depth = scene.render.max_depth.value_or(16);
-  max_depth_ = max_depth < 0 ? std::numeric_limits<int>::max() : max_depth;
+  prepare_monte_carlo(scene, &accel_, &camera_, &lights_, &max_depth_);
   photons_per_pass_ = static_cast<uint64_t>(setting_number(scene, "sppm", "photons"));
   alpha_ = setting_number(scene, "sppm", "alpha");
   initial_radius_ = setting_number(scene, "sppm", "radius");
-  if (initial_radius_ == 0.0) {
-    const Bounds3& b = accel_->bounds();
-    const double r = b.empty() ? 1.0 : 0.5 * glm::length(b.hi - b.lo);
-    initial_radius_ = 0.01 * (r > 0.0 && std::isfinite(r) ? r : 1.0);
-  }
+  if (initial_radius_ == 0.0) initial_radius_ = 0.01 * bounding_sphere_radius(accel_->bounds());
   lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kLightToEye);
   expressions_ = lpe_.expressions.size();
   if (lights_->empty()) log_warning("sppm: the scene has no lights; the image will be black");

@@ -102,16 +102,7 @@ std::optional<EmissionSample> LightSampler::sample_emission(double u_pick, const
     case Kind::kEnvironment: {
       Vec3 wi;
       double pdf = 0.0;
-      if (m.environment_map) {
-        double pdf_uv = 0.0;
-        wi = equirect_to_direction(m.environment_dist.sample_continuous(u_direction, &pdf_uv));
-        if (!(pdf_uv > 0.0)) return std::nullopt;
-        pdf = m.pdf_environment(wi);
-      } else {
-        wi = sample_uniform_sphere(u_direction);
-        pdf = 1.0 / (4.0 * kPi);
-      }
-      if (!(pdf > 0.0) || !std::isfinite(pdf)) return std::nullopt;
+      if (!m.sample_environment(u_direction, &wi, &pdf)) return std::nullopt;
       const double r = m.scene_radius;
       s.ray = ray_from_disk(m.scene_center, r, -wi, u_position);
       s.flux = m.environment.radiance(wi) * (kPi * r * r / pdf);

@@ -151,6 +151,19 @@ double LightSampler::Impl::pdf_area(const AreaData& a, const Vec3& p, const Vec3
   return area_to_solid_angle_pdf(p, p_light, n_front, a.area);
 }
 
+bool LightSampler::Impl::sample_environment(const Vec2& u, Vec3* wi, double* pdf) const {
+  if (environment_map) {
+    double pdf_uv = 0.0;
+    *wi = equirect_to_direction(environment_dist.sample_continuous(u, &pdf_uv));
+    if (!(pdf_uv > 0.0)) return false;
+    *pdf = pdf_environment(*wi);  // the same density pdf_environment() reports
+  } else {
+    *wi = sample_uniform_sphere(u);
+    *pdf = 1.0 / (4.0 * kPi);
+  }
+  return *pdf > 0.0 && std::isfinite(*pdf);
+}
+
 double LightSampler::Impl::pdf_environment(const Vec3& d) const {
   if (environment_light < 0) return 0.0;
   if (!environment_map) return 1.0 / (4.0 * kPi);
@@ -357,17 +370,8 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, double u_pick, co
     }
     case Kind::kEnvironment: {
       r.infinite = true;
-      if (m.environment_map) {
-        double pdf_uv = 0.0;
-        r.wi = equirect_to_direction(m.environment_dist.sample_continuous(u, &pdf_uv));
-        if (!(pdf_uv > 0.0)) return fail();
-        r.pdf = m.pdf_environment(r.wi);  // the same density pdf_environment() reports
-      } else {
-        r.wi = sample_uniform_sphere(u);
-        r.pdf = 1.0 / (4.0 * kPi);
-      }
+      if (!m.sample_environment(u, &r.wi, &r.pdf)) return fail();
       r.li = m.environment.radiance(r.wi);
-      if (!(r.pdf > 0.0) || !std::isfinite(r.pdf)) return fail();
       break;
     }
     case Kind::kArea:

@@ -89,6 +89,9 @@ struct LightSampler::Impl {
   double pdf_area(const light_detail::AreaData& a, const Vec3& p, const Vec3& side,
                   const Vec3& p_light, const Vec3& n_front) const;
   double pdf_environment(const Vec3& d) const;
+  // A direction towards the environment (importance sampled if it is a map) and its solid-angle
+  // pdf (picking not included); false if none.
+  bool sample_environment(const Vec2& u, Vec3* wi, double* pdf) const;
 };
 
 }  // namespace candela

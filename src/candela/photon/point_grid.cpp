@@ -38,28 +38,24 @@ PointGrid::PointGrid(std::span<const Vec3> centers, std::span<const double> radi
              x <= static_cast<int64_t>(std::floor(b.x)); ++x)
           fn(bucket(x, y, z));
   };
-  std::vector<size_t> last;  // a point overlapping two cells of one bucket is listed once
-  for (size_t i = 0; i < centers.size(); ++i) {
-    if (!(radii[i] > 0.0)) continue;
-    last.clear();
-    for_cells(i, [&](size_t b) {
-      if (std::find(last.begin(), last.end(), b) != last.end()) return;
-      last.push_back(b);
-      ++offsets_[b + 1];
-    });
-  }
+  // Calls fn(bucket, point) once per bucket of each point (two of its cells may share one).
+  std::vector<size_t> seen;
+  const auto for_buckets = [&](auto&& fn) {
+    for (size_t i = 0; i < centers.size(); ++i) {
+      if (!(radii[i] > 0.0)) continue;
+      seen.clear();
+      for_cells(i, [&](size_t b) {
+        if (std::find(seen.begin(), seen.end(), b) != seen.end()) return;
+        seen.push_back(b);
+        fn(b, i);
+      });
+    }
+  };
+  for_buckets([&](size_t b, size_t) { ++offsets_[b + 1]; });
   for (size_t b = 1; b < offsets_.size(); ++b) offsets_[b] += offsets_[b - 1];
   items_.resize(offsets_.back());
   std::vector<uint32_t> fill(offsets_.begin(), offsets_.end() - 1);
-  for (size_t i = 0; i < centers.size(); ++i) {
-    if (!(radii[i] > 0.0)) continue;
-    last.clear();
-    for_cells(i, [&](size_t b) {
-      if (std::find(last.begin(), last.end(), b) != last.end()) return;
-      last.push_back(b);
-      items_[fill[b]++] = static_cast<uint32_t>(i);
-    });
-  }
+  for_buckets([&](size_t b, size_t i) { items_[fill[b]++] = static_cast<uint32_t>(i); });
 }
 
 std::span<const uint32_t> PointGrid::candidates(const Vec3& p) const {

@@ -81,7 +81,7 @@ BENCHMARK(BM_PhotonMapQuery)->Arg(50)->Arg(100)->Arg(400);
 
 // --- equal time ----------------------------------------------------------------------------
 
-constexpr int kW = 160, kH = 120;
+constexpr int kW = 320, kH = 240;
 
 struct Reference {
   std::unique_ptr<Film> film;

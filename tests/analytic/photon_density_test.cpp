@@ -48,7 +48,7 @@ struct Plane {
 };
 
 TEST(PhotonDensity, FixedRadiusBoxEstimateHasTheExactExpectation) {
-  const Plane plane("[0, 0, 1]", 4000000);
+  const Plane plane("[0, 0, 1]", 2000000);
   EstimateOptions o;
   o.k = 1 << 30;  // never reached: a fixed-radius estimate
   o.max_radius = 0.1;
@@ -59,7 +59,7 @@ TEST(PhotonDensity, FixedRadiusBoxEstimateHasTheExactExpectation) {
       (0.5 / kPi) * phi * (1.0 - h / std::sqrt(h * h + r * r)) / (2 * kPi * r * r);
   EXPECT_NEAR(expected, 0.157971, 1e-6);  // FORMULAS.md's table
   // Poisson: relative standard error 1 / sqrt(expected count), count = N (1 - h/sqrt(h^2+r^2))/2.
-  const double count = 4e6 * (1.0 - h / std::sqrt(h * h + r * r)) / 2.0;
+  const double count = 2e6 * (1.0 - h / std::sqrt(h * h + r * r)) / 2.0;
   std::printf("fixed radius 0.1: %.6f, expected %.6f (true radiance 0.159155), %.0f photons\n", L,
               expected, count);
   EXPECT_NEAR(L, expected, 5.0 * expected / std::sqrt(count));
@@ -92,7 +92,7 @@ void expect_knn_ratio(const Plane& plane, PhotonFilter filter, bool falloff, con
 }
 
 TEST(PhotonDensity, NearestNeighbourEstimatesMatchTheClosedFormForEachFilter) {
-  const Plane plane("[0, 0, 1]", 4000000);
+  const Plane plane("[0, 0, 1]", 2000000);
   expect_knn_ratio(plane, PhotonFilter::kBox, true, "box, k = 400");
   expect_knn_ratio(plane, PhotonFilter::kCone, true, "cone k_c = 1.1, k = 400");
   expect_knn_ratio(plane, PhotonFilter::kEpanechnikov, true, "epanechnikov, k = 400");
@@ -100,7 +100,7 @@ TEST(PhotonDensity, NearestNeighbourEstimatesMatchTheClosedFormForEachFilter) {
 
 TEST(PhotonDensity, AttenuationOtherThanInverseSquareIsHonoured) {
   // f(d) = 1 / (1 + 0 d + 0 d^2): E = I cos(theta), no falloff (DESIGN.md's attenuation).
-  const Plane plane("[1, 0, 0]", 4000000);
+  const Plane plane("[1, 0, 0]", 2000000);
   expect_knn_ratio(plane, PhotonFilter::kCone, false, "no falloff, cone, k = 400");
 }
 

@@ -172,6 +172,44 @@ TEST(SppmConvergence, MirrorCausticErrorFallsWithPasses) {
   set_log_level(LogLevel::kInfo);
 }
 
+// --- mode direct_visualisation: the global map's estimate at the first hit. A plane (rho = 0.5)
+// under a point light (I = 1, h = 1) seen from above: L = rho I cos(theta) / (pi d^2) (FORMULAS.md
+// section 8), the k-NN estimate unbiased up to O(r_k^2) (r_k ~ 0.02 here: 0.03 %) with relative
+// noise ~ 1/sqrt(k) per pixel; the mean ratio over the pixels within 5 standard errors.
+TEST(PhotonDirectVisualisation, GlobalMapEstimateMatchesTheClosedForm) {
+  set_log_level(LogLevel::kWarning);
+  const char* json = R"({
+    "camera": {"type": "orthographic", "position": [0, 3, 0], "look_at": [0, 0, 0], "up": [0, 0, -1],
+               "height": 1.0, "resolution": [16, 16]},
+    "render": {"spp": 1, "photon": {"mode": "direct_visualisation", "count": 2000000,
+                                    "caustic_count": 0, "k": 200, "max_radius": 1}},
+    "materials": {"grey": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]}},
+    "lights": [{"type": "point", "position": [0, 1, 0], "intensity": [1, 1, 1]}],
+    "shapes": [{"type": "quad", "material": "grey",
+                "vertices": [[-200, 0, 200], [200, 0, 200], [200, 0, -200], [-200, 0, -200]]}]})";
+  const auto r = test::render_json(json, {}, "photon");
+  const Camera camera(r.scene->camera);
+  double sum = 0.0, sum_sq = 0.0;
+  int n = 0;
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x) {
+      const Ray ray = camera.generate_ray(x + 0.5, y + 0.5);
+      const Vec3 p = ray.at(-ray.origin.y / ray.direction.y);
+      const double d2 = 1.0 + p.x * p.x + p.z * p.z;
+      const double truth = 0.5 / kPi / (d2 * std::sqrt(d2));
+      const double ratio = r.film().pixel(x, y).r / truth;
+      sum += ratio;
+      sum_sq += ratio * ratio;
+      ++n;
+    }
+  const double mean = sum / n, se = std::sqrt((sum_sq / n - mean * mean) / (n - 1));
+  std::printf("direct visualisation: mean ratio %.5f, standard error %.5f over %d pixels\n", mean,
+              se, n);
+  EXPECT_NEAR(mean, 1.0, 5.0 * se);
+  EXPECT_LT(se, 0.01);
+  set_log_level(LogLevel::kInfo);
+}
+
 TEST(SppmInput, ResumeIsRefusedWithAClearError) {
   auto scene = scene_file("scenes/cornell_box.json", 16, 16);
   scene->render.integrator = "sppm";

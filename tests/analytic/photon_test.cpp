@@ -32,6 +32,16 @@ TEST(PhotonCornellBox, PhotonAndSppmAgreeWithPath) {
   set_log_level(LogLevel::kInfo);
 }
 
+// colour_bleeding.json (a red carpet in a white room: light reflected by the carpet tints the
+// walls, L D D E) at 32 x 24: photon with final gathering against path, as for the Cornell box.
+TEST(PhotonColourBleeding, AgreesWithPath) {
+  set_log_level(LogLevel::kWarning);
+  const auto path = render(scene_file("scenes/colour_bleeding.json", 32, 24), "path", 1024);
+  const auto photon = render(scene_file("scenes/colour_bleeding.json", 32, 24), "photon", 8);
+  expect_agreement(path.film(), photon.film(), "photon, colour bleeding");
+  set_log_level(LogLevel::kInfo);
+}
+
 // The caustic of caustic.json: the pixels where the photon map's caustic estimate (along each
 // pixel's centre ray) exceeds a quarter of its largest value.
 struct CausticRegion {

@@ -17,6 +17,7 @@ struct RenderOptions {
   std::optional<double> time_s;
   std::string resume;
   std::string radiosity_export;
+  bool gl_per_pixel = false;
   std::string paths;
   std::vector<std::string> lpe;  // NAME=EXPR
   std::optional<int> max_depth;

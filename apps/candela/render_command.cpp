@@ -59,6 +59,8 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
                   "NAME=EXPR: add an EXR layer NAME with the paths matching EXPR (repeatable)");
   cmd->add_option("--radiosity-export", o.radiosity_export,
                   "radiosity: also write the patches with their radiosity as vertex colours (PLY)");
+  cmd->add_flag("--gl-per-pixel", o.gl_per_pixel,
+                "gl: evaluate the OpenGL equation per fragment in GLSL (gl.per_pixel=true)");
   cmd->add_option("--resume", o.resume,
                   "continue the render saved in this checkpoint (written as OUTPUT.ckpt when a "
                   "render is interrupted or runs out of time)");
@@ -81,6 +83,7 @@ int run_render(const RenderOptions& o) {
   for (const std::string& s : o.set) apply_setting_override(scene, s);
   if (!o.radiosity_export.empty())
     apply_setting_override(scene, "radiosity.export=" + o.radiosity_export);
+  if (o.gl_per_pixel) apply_setting_override(scene, "gl.per_pixel=true");
   scene.render.paths = o.paths;
   for (const std::string& assignment : o.lpe) {
     const size_t eq = assignment.find('=');

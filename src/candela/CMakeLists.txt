@@ -1,7 +1,7 @@
 # The candela library: every app, test and benchmark links this one target.
 # Each module lists its own sources in sources.cmake (explicit lists, no globbing).
 set(CANDELA_SOURCES)
-foreach(module core scene geometry camera materials lights film lpe integrators render radiosity)
+foreach(module core scene geometry camera materials lights film lpe integrators render radiosity gl)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
 endforeach()
 
@@ -10,4 +10,6 @@ target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela
   PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
-  PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader)
+  PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+          # gl/: headless OpenGL through EGL (../shared/notes/opengl.md, "CMake").
+          OpenGL::OpenGL OpenGL::EGL)

@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 
 #include "candela/core/error.h"
+#include "candela/gl/gl_integrator.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/local.h"
 #include "candela/integrators/path.h"
@@ -28,6 +29,11 @@ const std::vector<IntegratorInfo>& integrator_registry() {
        "shooting or hierarchical solve, flat / smooth / final-gather display (seed chapter "
        "6.5.3)",
        radiosity_settings_schema(), [] { return std::make_unique<RadiosityIntegrator>(); }},
+      {"gl",
+       "real OpenGL (headless EGL, Mesa): fixed-function GL_LIGHTING per vertex, or per "
+       "fragment in GLSL (--gl-per-pixel); or a radiosity solution's patches (seed chapter 6.1, "
+       "6.3.4, 6.5.3; spec 2.14.1)",
+       gl_settings_schema(), [] { return std::make_unique<GlIntegrator>(); }},
   };
   return registry;
 }

@@ -39,6 +39,12 @@ class RadiosityDisplay {
   // Reflected radiosity B - E of a leaf, flat and interpolated at (u, v) in it.
   Color reflected_flat(int leaf) const { return reflected_[static_cast<size_t>(leaf)]; }
   Color reflected_smooth(const PatchLocation& loc) const;
+  // The interpolated display's value B - E at corner k (as Element::corners() orders them) of a
+  // leaf: what reflected_smooth interpolates (the OpenGL display draws the same values).
+  Color corner_value(int leaf, int k) const {
+    return vertex_value_[static_cast<size_t>(
+        corners_[static_cast<size_t>(leaf)][static_cast<size_t>(k)])];
+  }
   int vertex_count() const { return static_cast<int>(vertex_value_.size()); }
 
  private:

@@ -20,7 +20,8 @@ struct GlView {
 // `bounds`: the scene's bounding box, which sets the near and far planes. `offset`: where in each
 // pixel the sample falls, in [0,1)^2 (0.5, 0.5 = the centre). A thin lens is ignored (OpenGL is
 // a pinhole).
-GlView make_gl_view(const CameraDesc& camera, const Bounds3& bounds, const Vec2& offset = Vec2(0.5));
+GlView make_gl_view(const CameraDesc& camera, const Bounds3& bounds,
+                    const Vec2& offset = Vec2(0.5));
 
 // Loads the view's matrices into GL_PROJECTION and GL_MODELVIEW.
 void load_gl_view(const GlView& view);

@@ -16,14 +16,14 @@ namespace candela {
 namespace {
 
 bool is_textured(const Material& m) {
-  return std::visit(
-      Overloaded{[](const DiffuseMaterial& d) { return d.albedo.textured(); },
-                 [](const PhongMaterial& p) {
-                   return p.ambient.textured() || p.diffuse.textured() || p.specular.textured();
-                 },
-                 [](const RoughMaterial& r) { return r.base.textured(); },
-                 [](const auto&) { return false; }},
-      m.model);
+  return std::visit(Overloaded{[](const DiffuseMaterial& d) { return d.albedo.textured(); },
+                               [](const PhongMaterial& p) {
+                                 return p.ambient.textured() || p.diffuse.textured() ||
+                                        p.specular.textured();
+                               },
+                               [](const RoughMaterial& r) { return r.base.textured(); },
+                               [](const auto&) { return false; }},
+                    m.model);
 }
 
 // Emits the material state of the next vertices: glMaterialfv for both sides and the same values
@@ -157,7 +157,9 @@ GlGeometry::~GlGeometry() {
   if (list_) glDeleteLists(list_, 1);
 }
 
-void GlGeometry::draw() const { glCallList(list_); }
+void GlGeometry::draw() const {
+  glCallList(list_);
+}
 
 std::vector<std::string> materials_above_shininess(const Scene& scene, double max_shininess) {
   std::vector<std::string> names;

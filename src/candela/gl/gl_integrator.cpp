@@ -38,9 +38,8 @@ void GlIntegrator::prepare(const Scene& scene) {
 void GlIntegrator::render(Film& film, RenderControl& control) {
   const Scene& scene = *scene_;
   const int w = film.width(), h = film.height();
-  HeadlessGlContext context(w, h,
-                            radiosity_ ? HeadlessGlContext::Format::kRgba32f
-                                       : HeadlessGlContext::Format::kRgba8);
+  HeadlessGlContext context(
+      w, h, radiosity_ ? HeadlessGlContext::Format::kRgba32f : HeadlessGlContext::Format::kRgba8);
   log_info("gl: {}", current_gl_description());
   std::unique_ptr<GlSceneRenderer> lit;
   std::unique_ptr<GlRadiosityGeometry> patches;
@@ -56,13 +55,11 @@ void GlIntegrator::render(Film& film, RenderControl& control) {
   // One frame per sample: the centre for spp 1 (as `local`), else stratified offsets shared by
   // every pixel (correlated multi-jitter, Kensler 2013).
   const int first = static_cast<int>(film.sample_count(0, 0));
-  for (int pass = first; pass < control.spp && !control.cancel && !control.out_of_time();
-       ++pass) {
-    const Vec2 offset =
-        control.spp == 1
-            ? Vec2(0.5)
-            : cmj_sample(static_cast<uint32_t>(pass), static_cast<uint32_t>(control.spp),
-                         static_cast<uint32_t>(scene.render.seed));
+  for (int pass = first; pass < control.spp && !control.cancel && !control.out_of_time(); ++pass) {
+    const Vec2 offset = control.spp == 1 ? Vec2(0.5)
+                                         : cmj_sample(static_cast<uint32_t>(pass),
+                                                      static_cast<uint32_t>(control.spp),
+                                                      static_cast<uint32_t>(scene.render.seed));
     const GlView view = make_gl_view(scene.camera, bounds, offset);
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -76,10 +73,10 @@ void GlIntegrator::render(Film& film, RenderControl& control) {
       for (int x = 0; x < w; ++x) {
         const float* p = &rgba[(static_cast<size_t>(y) * w + x) * 4];
         // Alpha is the material's diffuse alpha, 1, wherever a surface was drawn.
-        const Color c = p[3] > 0.5f
-                            ? Color(p[0], p[1], p[2])
-                            : environment.radiance(
-                                  camera.generate_ray(x + offset.x, y + offset.y).direction);
+        const Color c =
+            p[3] > 0.5f
+                ? Color(p[0], p[1], p[2])
+                : environment.radiance(camera.generate_ray(x + offset.x, y + offset.y).direction);
         film.add_sample(x, y, c);
       }
     control.samples_done += static_cast<uint64_t>(w) * h;

@@ -38,13 +38,17 @@ GlProgram::GlProgram(const std::string& vertex_source, const std::string& fragme
   program_ = glCreateProgram();
   glAttachShader(program_, vs);
   glAttachShader(program_, fs);
-  const std::pair<GlAttribute, const char*> names[] = {
-      {kAttrAmbient, "a_ambient"},        {kAttrDiffuse, "a_diffuse"},
-      {kAttrSpecular, "a_specular"},      {kAttrEmissionFront, "a_emission_front"},
-      {kAttrEmissionBack, "a_emission_back"}, {kAttrSkipLights, "a_skip_lights"},
-      {kAttrCorner0, "a_corner0"},        {kAttrCorner1, "a_corner1"},
-      {kAttrCorner2, "a_corner2"},        {kAttrCorner3, "a_corner3"},
-      {kAttrPatchUv, "a_patch_uv"}};
+  const std::pair<GlAttribute, const char*> names[] = {{kAttrAmbient, "a_ambient"},
+                                                       {kAttrDiffuse, "a_diffuse"},
+                                                       {kAttrSpecular, "a_specular"},
+                                                       {kAttrEmissionFront, "a_emission_front"},
+                                                       {kAttrEmissionBack, "a_emission_back"},
+                                                       {kAttrSkipLights, "a_skip_lights"},
+                                                       {kAttrCorner0, "a_corner0"},
+                                                       {kAttrCorner1, "a_corner1"},
+                                                       {kAttrCorner2, "a_corner2"},
+                                                       {kAttrCorner3, "a_corner3"},
+                                                       {kAttrPatchUv, "a_patch_uv"}};
   for (const auto& [location, name] : names) glBindAttribLocation(program_, location, name);
   glLinkProgram(program_);
   glDeleteShader(vs);

@@ -99,8 +99,8 @@ GlRadiosityGeometry::GlRadiosityGeometry(const RadiosityIntegrator& radiosity, b
   for (size_t shape = 0; shape < patch_scene.shapes.size(); ++shape) {
     const auto& tris = std::get<TriangleMeshShape>(patch_scene.shapes[shape].geometry);
     for (size_t t = 0; t < tris.triangles.size(); ++t) {
-      const Material& m = scene.materials[static_cast<size_t>(
-          material_of_triangle(tris, static_cast<int>(t)))];
+      const Material& m =
+          scene.materials[static_cast<size_t>(material_of_triangle(tris, static_cast<int>(t)))];
       for (const bool front : {true, false}) {
         if (mesh.surface_of(static_cast<int>(shape), static_cast<int>(t), front) >= 0) continue;
         const Color le = (front || m.two_sided) ? m.emission : Color(0.0);

@@ -53,9 +53,15 @@ HeadlessGlContext::HeadlessGlContext(int width, int height, Format format)
   if (!eglBindAPI(EGL_OPENGL_API)) egl_failed("eglBindAPI(EGL_OPENGL_API)");
   // The surfaceless configs are pbuffer-only and list 10-10-10-2 first: render into our own
   // RGBA8 / RGBA32F FBO instead, with no surface at all (EGL_KHR_no_config_context).
-  const EGLint config_attribs[] = {EGL_SURFACE_TYPE,    EGL_PBUFFER_BIT, EGL_RENDERABLE_TYPE,
-                                   EGL_OPENGL_BIT,      EGL_RED_SIZE,    8,
-                                   EGL_ALPHA_SIZE,      8,               EGL_NONE};
+  const EGLint config_attribs[] = {EGL_SURFACE_TYPE,
+                                   EGL_PBUFFER_BIT,
+                                   EGL_RENDERABLE_TYPE,
+                                   EGL_OPENGL_BIT,
+                                   EGL_RED_SIZE,
+                                   8,
+                                   EGL_ALPHA_SIZE,
+                                   8,
+                                   EGL_NONE};
   EGLConfig config = nullptr;
   EGLint configs = 0;
   if (!eglChooseConfig(egl_->display, config_attribs, &config, 1, &configs) || configs < 1)
@@ -71,9 +77,10 @@ HeadlessGlContext::HeadlessGlContext(int width, int height, Format format)
   GLint profile = 0;
   glGetIntegerv(GL_CONTEXT_PROFILE_MASK, &profile);
   if (profile & GL_CONTEXT_CORE_PROFILE_BIT)
-    throw InputError(fmt::format("gl: the context is a core profile ({}); fixed-function "
-                                 "lighting needs a compatibility profile",
-                                 current_gl_description()));
+    throw InputError(
+        fmt::format("gl: the context is a core profile ({}); fixed-function "
+                    "lighting needs a compatibility profile",
+                    current_gl_description()));
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glGenRenderbuffers(1, &color_);

@@ -1,0 +1,14 @@
+# The OpenGL backend (src/candela/gl/) against `local` and `radiosity`, headless through EGL
+# surfaceless (DISPLAY cleared, as on CI). Label `gl`, not `unit`: Mesa's llvmpipe keeps
+# allocations of its JIT and winsys until exit, which LeakSanitizer reports (so
+# scripts/sanitize.sh, which runs `-L unit`, leaves these out).
+function(candela_add_gl_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE candela GTest::gtest GTest::gtest_main OpenGL::OpenGL)
+  target_compile_definitions(${name} PRIVATE CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS gl ENVIRONMENT "DISPLAY=")
+endfunction()
+
+candela_add_gl_test(gl_parity_test ${CMAKE_CURRENT_LIST_DIR}/gl_parity_test.cpp)
+candela_add_gl_test(gl_fixed_function_test ${CMAKE_CURRENT_LIST_DIR}/gl_fixed_function_test.cpp)

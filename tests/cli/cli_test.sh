@@ -163,6 +163,26 @@ case $name in
     [ "$?" = 2 ] || fail "path vs local: expected exit 2: $(cat "$dir/out.txt")"
     grep -q "DIFFER" "$dir/out.txt" || fail "no DIFFER: $(cat "$dir/out.txt")"
     expect_error 1 "unknown integrator 'pth'" -- compare "$dir/s.json" -i path,pth -o "$dir/cmp" ;;
+  gl_render_headless)
+    # `-i gl` needs no display: EGL surfaceless (src/candela/gl/headless_context.h).
+    scene
+    env -u DISPLAY "$bin" render "$dir/s.json" -i gl -o "$dir/gl.png" > "$dir/out.txt" 2>&1 ||
+      fail "gl render failed: $(cat "$dir/out.txt")"
+    [ -s "$dir/gl.png" ] || fail "no image"
+    env -u DISPLAY "$bin" render "$dir/s.json" -i gl --gl-per-pixel -o "$dir/pp.png" -q ||
+      fail "per-pixel render failed" ;;
+  gl_too_many_lights)
+    scene
+    bad "s['lights'] = [{'type': 'point', 'position': [i, 3, 1], 'intensity': [1, 1, 1]} for i in range(9)]"
+    expect_error 1 "9 lights" "GL_MAX_LIGHTS = 8" "/lights/8" "-i local" -- render "$dir/bad.json" -i gl -o "$dir/o.png" ;;
+  gl_spot_exponent_beyond_opengl)
+    scene
+    bad "s['lights'] = [{'type': 'spot', 'position': [0, 3, 0], 'direction': [0, -1, 0], 'cutoff': 30, 'exponent': 200}]"
+    expect_error 1 "/lights/0" "spot exponent 200" "[0, 128]" -- render "$dir/bad.json" -i gl -o "$dir/o.png" ;;
+  gl_no_context)
+    # glvnd with no EGL vendor library: no OpenGL at all. One clear error, exit status 1.
+    scene
+    __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_error 1 "gl: no OpenGL context" "libegl-mesa0" -- render "$dir/s.json" -i gl -o "$dir/o.png" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

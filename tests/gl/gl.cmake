@@ -12,3 +12,4 @@ endfunction()
 
 candela_add_gl_test(gl_parity_test ${CMAKE_CURRENT_LIST_DIR}/gl_parity_test.cpp)
 candela_add_gl_test(gl_fixed_function_test ${CMAKE_CURRENT_LIST_DIR}/gl_fixed_function_test.cpp)
+candela_add_gl_test(gl_radiosity_test ${CMAKE_CURRENT_LIST_DIR}/gl_radiosity_test.cpp)

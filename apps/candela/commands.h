@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "candela/gl/viewer/viewer.h"
+
 namespace candela::cli {
 
 struct RenderOptions {
@@ -45,6 +47,14 @@ struct CompareOptions {
 void add_compare_command(CLI::App& app, CompareOptions& options);
 // Exit status 0 if every pair agrees, 2 if some pair differs.
 int run_compare(const CompareOptions& options);
+
+struct ViewOptions {
+  ViewerOptions viewer;
+  bool per_pixel = false;
+  std::vector<int> size;  // WIDTH, HEIGHT
+};
+void add_view_command(CLI::App& app, ViewOptions& options);
+int run_view(ViewOptions& options);
 
 struct InfoOptions {
   std::string scene;

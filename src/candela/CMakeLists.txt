@@ -13,3 +13,9 @@ target_link_libraries(candela
   PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
           # gl/: headless OpenGL through EGL (../shared/notes/opengl.md, "CMake").
           OpenGL::OpenGL OpenGL::EGL)
+
+# The viewer: a library of its own so that only the CLI links GLFW, Dear ImGui and GLX.
+set(CANDELA_VIEWER_SOURCES)
+include(${CMAKE_CURRENT_SOURCE_DIR}/gl/viewer/sources.cmake)
+add_library(candela_viewer STATIC ${CANDELA_VIEWER_SOURCES})
+target_link_libraries(candela_viewer PUBLIC candela PRIVATE glfw PkgConfig::IMGUI OpenGL::GL)

@@ -8,3 +8,14 @@ foreach(case unknown_integrator unknown_integrator_in_file missing_scene malform
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_test.sh $<TARGET_FILE:candela_cli> ${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# The viewer under a virtual X server (xvfb-run, package xvfb + xauth: scripts/setup.sh). One at
+# a time: parallel `xvfb-run -a` can race for the same display number.
+find_program(XVFB_RUN xvfb-run REQUIRED)
+foreach(case screenshot_matches_gl orbit_light_moves_the_lit_spot cpu_render_matches_local
+        no_display bad_orbit_light)
+  add_test(NAME view.${case}
+           COMMAND ${XVFB_RUN} -a bash ${CMAKE_CURRENT_LIST_DIR}/view_test.sh
+                   $<TARGET_FILE:candela_cli> ${case})
+  set_tests_properties(view.${case} PROPERTIES LABELS "gl;viewer" TIMEOUT 120 RESOURCE_LOCK xvfb)
+endforeach()

@@ -20,12 +20,14 @@ void expect_display_parity(const char* mode) {
   Scene scene = load_scene(CANDELA_SOURCE_DIR "/scenes/cornell_box.json");
   scene.camera.width = scene.camera.height = 64;
   scene.render.spp = 1;
-  for (const std::string& s : {std::string("radiosity.patches=300"), std::string("radiosity.display=") + mode,
-                              std::string("gl.radiosity=") + mode})
+  for (const std::string& s :
+       {std::string("radiosity.patches=300"), std::string("radiosity.display=") + mode,
+        std::string("gl.radiosity=") + mode})
     apply_setting_override(scene, s);
   RadiosityIntegrator cpu;
   cpu.prepare(scene);
-  const DisplayMode display = std::string(mode) == "flat" ? DisplayMode::kFlat : DisplayMode::kSmooth;
+  const DisplayMode display =
+      std::string(mode) == "flat" ? DisplayMode::kFlat : DisplayMode::kSmooth;
   const Camera camera(scene.camera);
   const auto hits = gltest::centre_hits(scene, cpu.patch_accel());
   const auto edges = gltest::near_change(64, 64, [&](int x, int y) {
@@ -33,7 +35,8 @@ void expect_display_parity(const char* mode) {
     if (!h) return -1L;
     const PatchLocation loc = cpu.mesh().locate(*h);
     if (display == DisplayMode::kFlat) return static_cast<long>(loc.element);
-    return loc.element < 0 ? -2L - h->shape : static_cast<long>(cpu.mesh().element(loc.element).surface);
+    return loc.element < 0 ? -2L - h->shape
+                           : static_cast<long>(cpu.mesh().element(loc.element).surface);
   });
   const auto gl = gltest::render(scene, "gl");
   int compared = 0, left_out = 0;
@@ -58,14 +61,19 @@ void expect_display_parity(const char* mode) {
       }
       ++compared;
     }
-  std::printf("radiosity %s: %d patches, %d pixels compared, %d edge pixels left out, max relative "
-              "difference %.2e\n",
-              mode, cpu.mesh().leaf_count(), compared, left_out, worst);
+  std::printf(
+      "radiosity %s: %d patches, %d pixels compared, %d edge pixels left out, max relative "
+      "difference %.2e\n",
+      mode, cpu.mesh().leaf_count(), compared, left_out, worst);
   EXPECT_GT(compared, 1000);
 }
 
-TEST(GlRadiosity, FlatPatchesMatchTheRadiosityDisplay) { expect_display_parity("flat"); }
-TEST(GlRadiosity, SmoothPatchesMatchTheRadiosityDisplay) { expect_display_parity("smooth"); }
+TEST(GlRadiosity, FlatPatchesMatchTheRadiosityDisplay) {
+  expect_display_parity("flat");
+}
+TEST(GlRadiosity, SmoothPatchesMatchTheRadiosityDisplay) {
+  expect_display_parity("smooth");
+}
 
 }  // namespace
 }  // namespace candela

@@ -5,6 +5,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <cmath>
@@ -20,6 +21,15 @@
 #include "candela/film/image_formats.h"
 
 namespace candela {
+
+// Linear value -> 8-bit sRGB code: clamp to [0, 1], encode, round to nearest. A non-finite
+// value (a NaN from a failed sample) becomes 0 rather than an arbitrary code.
+unsigned char encode_srgb8(double v, bool srgb) {
+  if (!std::isfinite(v)) return 0;
+  const double c = std::clamp(v, 0.0, 1.0);
+  const double s = srgb ? linear_to_srgb(c) : c;
+  return static_cast<unsigned char>(std::floor(s * 255.0 + 0.5));
+}
 
 // IEC 61966-2-1:1999 §5.2 (encoding) and §5.3 (decoding). The standard's constants make the two
 // branches meet only to about 3e-8 (encoding) and 3e-9 (decoding); they are kept as published.

@@ -28,5 +28,8 @@ Image read_image(const std::string& path);
 // sRGB transfer function (IEC 61966-2-1) and its inverse.
 double linear_to_srgb(double v);
 double srgb_to_linear(double v);
+// A linear value as an 8-bit PNG code: clamp to [0, 1], the sRGB curve if `srgb`, round to
+// nearest; non-finite values give 0.
+unsigned char encode_srgb8(double v, bool srgb);
 
 }  // namespace candela

@@ -37,15 +37,6 @@ void check_stb_size(int width, int height) {
         fmt::format("{} x {} is too large for the 8-bit writer", width, height));
 }
 
-// Linear value -> 8-bit sRGB code: clamp to [0, 1], encode, round to nearest. A non-finite
-// value (a NaN from a failed sample) becomes 0 rather than an arbitrary code.
-unsigned char encode_srgb8(double v, bool srgb) {
-  if (!std::isfinite(v)) return 0;
-  const double c = std::clamp(v, 0.0, 1.0);
-  const double s = srgb ? linear_to_srgb(c) : c;
-  return static_cast<unsigned char>(std::floor(s * 255.0 + 0.5));
-}
-
 struct StbiFree {
   void operator()(void* p) const { stbi_image_free(p); }
 };

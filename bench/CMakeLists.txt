@@ -7,7 +7,8 @@ add_executable(candela_bench
   render_bench.cpp
   local_breakdown_bench.cpp
   path_bench.cpp
-  radiosity_bench.cpp)
+  radiosity_bench.cpp
+  gl_bench.cpp)
 target_link_libraries(candela_bench PRIVATE candela benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(candela_bench PRIVATE
   CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

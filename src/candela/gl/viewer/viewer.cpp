@@ -179,7 +179,8 @@ int run_viewer(const ViewerOptions& o) {
     s.centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lo + bounds.hi);
     const Environment environment(s.scene);
     int frame = 0;
-    auto last = std::chrono::steady_clock::now();
+    const auto first = std::chrono::steady_clock::now();
+    auto last = first;
     while (!glfwWindowShouldClose(window)) {
       glfwPollEvents();
       int fw = 0, fh = 0;
@@ -256,6 +257,10 @@ int run_viewer(const ViewerOptions& o) {
       if (counts) ++frame;
       if (last_frame) break;
     }
+    const double total_s = std::chrono::duration<double>(last - first).count();
+    if (frame > 0)
+      log_info("view: {} frames in {:.2f} s: {:.2f} ms/frame ({:.1f} fps), {} triangles", frame,
+               total_s, 1000.0 * total_s / frame, frame / total_s, s.renderer->triangle_count());
   } catch (...) {
     s.preview.stop();
     ImGui_ImplOpenGL2_Shutdown();

@@ -169,7 +169,7 @@ std::vector<std::string> cpu_integrator_names() {
 
 void draw_viewer_panels(ViewerState& s) {
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize(ImVec2(360, 0), ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize(ImVec2(440, 0), ImGuiCond_FirstUseEver);
   ImGui::Begin("candela");
   ImGui::Text("%.2f ms/frame (%.0f fps), %zu triangles", s.frame_ms,
               1000.0 / std::max(s.frame_ms, 1e-3), s.renderer->triangle_count());

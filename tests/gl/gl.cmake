@@ -1,5 +1,5 @@
 # The OpenGL backend (src/candela/gl/) against `local` and `radiosity`, headless through EGL
-# surfaceless (DISPLAY cleared, as on CI). Label `gl`, not `unit`: Mesa's llvmpipe keeps
+# surfaceless (DISPLAY cleared, as on CI). Label `gl`, not `unit`, so scripts/sanitize.sh (which
 # allocations of its JIT and winsys until exit, which LeakSanitizer reports (so
 # scripts/sanitize.sh, which runs `-L unit`, leaves these out).
 function(candela_add_gl_test name)

@@ -230,11 +230,7 @@ Hit Accel::make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t
     const Vec3 n = glm::normalize(ray.at(hit.t) - s->center);
     hit.p = s->center + s->radius * n;
     hit.n_geo = hit.n_shading = n;
-    // docs/SCENE_FORMAT.md, "Texture coordinates": u is the longitude about +y, 0 at -x and
-    // growing counter-clockwise seen from +y (-x, +z, +x, -z at 0, 1/4, 1/2, 3/4); v = 0 at the
-    // bottom pole (-y) and 1 at the top (+y), so an image (v = 0 its bottom row) stands upright.
-    hit.uv = Vec2((std::atan2(-n.z, n.x) + kPi) / (2.0 * kPi),
-                  1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi);
+    hit.uv = sphere_uv(n);
     hit.material = s->material;
   } else {
     const auto& mesh = std::get<TriangleMeshShape>(shape.geometry);

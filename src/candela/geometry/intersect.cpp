@@ -1,8 +1,14 @@
 #include "candela/geometry/intersect.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace candela {
+
+Vec2 sphere_uv(const Vec3& n) {
+  return Vec2((std::atan2(-n.z, n.x) + kPi) / (2.0 * kPi),
+              1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi);
+}
 
 std::optional<double> intersect_sphere(const Ray& ray, const Vec3& center, double radius) {
   // |o + t d - c|^2 = r^2 with |d| = 1: t^2 - 2 b t + c = 0, b = (c - o).d. The discriminant is

@@ -13,6 +13,12 @@ namespace candela {
 // Nearest t in (ray.t_min, ray.t_max) where the ray meets the sphere, if any.
 std::optional<double> intersect_sphere(const Ray& ray, const Vec3& center, double radius);
 
+// Texture coordinates of the point of a sphere with unit outward normal n (docs/SCENE_FORMAT.md,
+// "Texture coordinates"): u is the longitude about +y, 0 at -x and growing counter-clockwise seen
+// from +y (-x, +z, +x, -z at 0, 1/4, 1/2, 3/4); v = 0 at the bottom pole (-y) and 1 at the top
+// (+y), so an image (v = 0 its bottom row) stands upright.
+Vec2 sphere_uv(const Vec3& n);
+
 // Ray-triangle (Moller & Trumbore 1997, "Fast, Minimum Storage Ray/Triangle Intersection"),
 // both sides. Returns t and the barycentrics (b1, b2) of v1 and v2.
 struct TriangleHit {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "candela/core/overloaded.h"
+#include "candela/geometry/intersect.h"
 #include "candela/gl/gl_api.h"
 #include "candela/gl/gl_program.h"
 #include "candela/materials/opengl_coefficients.h"
@@ -63,12 +64,6 @@ class MaterialEmitter {
 void vertex(const Vec3& p, const Vec3& n) {
   glNormal3d(n.x, n.y, n.z);
   glVertex3d(p.x, p.y, p.z);
-}
-
-// Sphere texture coordinates as the ray tracer computes them (geometry/accel.cpp).
-Vec2 sphere_uv(const Vec3& n) {
-  return Vec2((std::atan2(-n.z, n.x) + kPi) / (2.0 * kPi),
-              1.0 - std::acos(std::clamp(n.y, -1.0, 1.0)) / kPi);
 }
 
 size_t emit_sphere(const SphereShape& s, const Material& m, bool textured, int stacks,

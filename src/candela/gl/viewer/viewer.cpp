@@ -41,6 +41,37 @@ struct GlfwSession {
   ~GlfwSession() { glfwTerminate(); }
 };
 
+struct WindowDeleter {
+  void operator()(GLFWwindow* w) const { glfwDestroyWindow(w); }
+};
+
+// Dear ImGui 1.86 with the GLFW and fixed-function OpenGL 2 backends (the app is a
+// compatibility-profile one).
+struct ImGuiSession {
+  explicit ImGuiSession(GLFWwindow* window) {
+    IMGUI_CHECKVERSION();
+    ImGui::CreateContext();
+    ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
+    ImGui::StyleColorsDark();
+    ImGui_ImplGlfw_InitForOpenGL(window, true);
+    ImGui_ImplOpenGL2_Init();
+  }
+  ~ImGuiSession() {
+    ImGui_ImplOpenGL2_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    ImGui::DestroyContext();
+  }
+};
+
+// Stops the CPU render and frees the GL objects while the window's context still exists.
+struct StateCleanup {
+  ViewerState& state;
+  ~StateCleanup() {
+    state.preview.stop();
+    state.renderer.reset();
+  }
+};
+
 // The back buffer (what the window shows after the swap) as an image, rows top first.
 Image read_back_buffer(int w, int h) {
   std::vector<unsigned char> rgb(static_cast<size_t>(3) * w * h);
@@ -151,7 +182,9 @@ int run_viewer(const ViewerOptions& o) {
 
   GlfwSession glfw;
   glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
-  GLFWwindow* window = glfwCreateWindow(width, height, "candela view", nullptr, nullptr);
+  const std::unique_ptr<GLFWwindow, WindowDeleter> owned_window(
+      glfwCreateWindow(width, height, "candela view", nullptr, nullptr));
+  GLFWwindow* window = owned_window.get();
   if (!window)
     throw InputError(
         fmt::format("view: cannot create a {}x{} OpenGL window: {}", width, height, g_glfw_error));
@@ -159,123 +192,101 @@ int run_viewer(const ViewerOptions& o) {
   glfwSwapInterval(o.frames > 0 ? 0 : 1);
   s.gl_description = current_gl_description();
   log_info("view: {}", s.gl_description);
+  const ImGuiSession imgui(window);
+  const StateCleanup cleanup{s};
+  GlSettings settings = read_gl_settings(s.scene);
+  // An interactive default: 64 stacks (8k triangles a sphere) unless gl.tessellation is given.
+  if (!setting_given(s.scene, "gl", "tessellation")) settings.tessellation = kViewerTessellation;
+  s.per_pixel = settings.per_pixel;
+  s.renderer = std::make_unique<GlSceneRenderer>(s.scene, settings);
+  s.orbit = std::make_unique<OrbitCamera>(s.scene.camera);
+  const Bounds3 bounds = scene_bounds(s.scene);
+  s.centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lo + bounds.hi);
+  const Environment environment(s.scene);
+  int frame = 0;
+  const auto first = std::chrono::steady_clock::now();
+  auto last = first;
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    int fw = 0, fh = 0;
+    glfwGetFramebufferSize(window, &fw, &fh);
+    if (fw <= 0 || fh <= 0) continue;
+    ImGui_ImplOpenGL2_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    handle_mouse(s, fh);
+    if (!o.hide_ui) draw_viewer_panels(s);
 
-  IMGUI_CHECKVERSION();
-  ImGui::CreateContext();
-  ImGui::GetIO().IniFilename = nullptr;  // no imgui.ini beside the user's files
-  ImGui::StyleColorsDark();
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
-  ImGui_ImplOpenGL2_Init();
-
-  int status = 0;
-  try {
-    GlSettings settings = read_gl_settings(s.scene);
-    // An interactive default: 64 stacks (8k triangles a sphere) unless gl.tessellation is given.
-    if (!setting_given(s.scene, "gl", "tessellation")) settings.tessellation = kViewerTessellation;
-    s.per_pixel = settings.per_pixel;
-    s.renderer = std::make_unique<GlSceneRenderer>(s.scene, settings);
-    s.orbit = std::make_unique<OrbitCamera>(s.scene.camera);
-    const Bounds3 bounds = scene_bounds(s.scene);
-    s.centre = bounds.empty() ? Vec3(0.0) : 0.5 * (bounds.lo + bounds.hi);
-    const Environment environment(s.scene);
-    int frame = 0;
-    const auto first = std::chrono::steady_clock::now();
-    auto last = first;
-    while (!glfwWindowShouldClose(window)) {
-      glfwPollEvents();
-      int fw = 0, fh = 0;
-      glfwGetFramebufferSize(window, &fw, &fh);
-      if (fw <= 0 || fh <= 0) continue;
-      ImGui_ImplOpenGL2_NewFrame();
-      ImGui_ImplGlfw_NewFrame();
-      ImGui::NewFrame();
-      handle_mouse(s, fh);
-      if (!o.hide_ui) draw_viewer_panels(s);
-
-      if (s.orbit_light >= 0 && s.orbit_degrees_per_frame != 0.0f) {
-        rotate_light_about_y(s.scene.lights[static_cast<size_t>(s.orbit_light)], s.centre,
-                             radians(s.orbit_degrees_per_frame));
-        s.lights_changed = true;
-      }
-      const CameraDesc camera = s.orbit->camera(fw, fh);
-      if (camera.position != s.scene.camera.position || camera.look_at != s.scene.camera.look_at ||
-          camera.width != s.scene.camera.width || camera.height != s.scene.camera.height)
-        s.view_changed = true;
-      s.scene.camera = camera;
-      if (s.lights_changed) s.renderer->set_lights(make_local_lights(s.scene));
-      if (s.materials_changed) s.renderer->rebuild_geometry();
-      if (s.cpu_on && (s.view_changed || s.lights_changed || s.materials_changed))
-        s.preview.start(s.scene, s.cpu_integrator, cpu_max_spp(s.scene, s.cpu_integrator));
-      if (!s.cpu_on) s.preview.stop();
-      s.view_changed = s.lights_changed = s.materials_changed = false;
-
-      // The scene: the CPU render once it has a pass of this view's size, else OpenGL.
-      glViewport(0, 0, fw, fh);
-      const Color bg =
-          clamp01(environment.radiance(glm::normalize(camera.look_at - camera.position)));
-      glClearColor(static_cast<float>(bg.r), static_cast<float>(bg.g), static_cast<float>(bg.b), 1);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      std::vector<unsigned char> rgb;
-      int cw = 0, ch = 0, spp = 0;
-      const bool cpu_image =
-          s.cpu_on && s.preview.latest(&rgb, &cw, &ch, &spp) && cw == fw && ch == fh;
-      if (cpu_image)
-        draw_cpu_image(rgb, cw, ch);
-      else
-        s.renderer->draw(make_gl_view(camera, bounds));
-      if (s.cpu_on)
-        s.cpu_status = !s.preview.error().empty()
-                           ? "error: " + s.preview.error()
-                           : fmt::format("{}: {} spp{}", s.cpu_integrator, spp,
-                                         s.preview.done() ? " (done)" : ", refining");
-      if (s.save_requested) {
-        s.save_requested = false;
-        try {
-          save(s, s.save_path, read_back_buffer(fw, fh));
-        } catch (const InputError& e) {
-          s.save_message = e.what();
-        }
-      }
-      // With --frames, a shown CPU render must be finished before frames count.
-      const bool counts = o.frames > 0 && (!s.cpu_on || (s.preview.done() && cpu_image) ||
-                                           !s.preview.error().empty());
-      const bool last_frame = counts && frame + 1 >= o.frames;
-      if (last_frame && !o.save.empty()) save(s, o.save, read_back_buffer(fw, fh));
-
-      ImGui::Render();
-      ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
-      check_gl_error("drawing a frame");
-      if (last_frame && !o.screenshot.empty()) {
-        write_png(o.screenshot, read_back_buffer(fw, fh));
-        log_info("view: wrote {} after {} frames", o.screenshot, o.frames);
-      }
-      glfwSwapBuffers(window);
-      const auto now = std::chrono::steady_clock::now();
-      const double ms = std::chrono::duration<double, std::milli>(now - last).count();
-      last = now;
-      s.frame_ms = s.frame_ms == 0.0 ? ms : 0.9 * s.frame_ms + 0.1 * ms;
-      if (counts) ++frame;
-      if (last_frame) break;
+    if (s.orbit_light >= 0 && s.orbit_degrees_per_frame != 0.0f) {
+      rotate_light_about_y(s.scene.lights[static_cast<size_t>(s.orbit_light)], s.centre,
+                           radians(s.orbit_degrees_per_frame));
+      s.lights_changed = true;
     }
-    const double total_s = std::chrono::duration<double>(last - first).count();
-    if (frame > 0)
-      log_info("view: {} frames in {:.2f} s: {:.2f} ms/frame ({:.1f} fps), {} triangles", frame,
-               total_s, 1000.0 * total_s / frame, frame / total_s, s.renderer->triangle_count());
-  } catch (...) {
-    s.preview.stop();
-    ImGui_ImplOpenGL2_Shutdown();
-    ImGui_ImplGlfw_Shutdown();
-    ImGui::DestroyContext();
-    glfwDestroyWindow(window);
-    throw;
+    const CameraDesc camera = s.orbit->camera(fw, fh);
+    if (camera.position != s.scene.camera.position || camera.look_at != s.scene.camera.look_at ||
+        camera.width != s.scene.camera.width || camera.height != s.scene.camera.height)
+      s.view_changed = true;
+    s.scene.camera = camera;
+    if (s.lights_changed) s.renderer->set_lights(make_local_lights(s.scene));
+    if (s.materials_changed) s.renderer->rebuild_geometry();
+    if (s.cpu_on && (s.view_changed || s.lights_changed || s.materials_changed))
+      s.preview.start(s.scene, s.cpu_integrator, cpu_max_spp(s.scene, s.cpu_integrator));
+    if (!s.cpu_on) s.preview.stop();
+    s.view_changed = s.lights_changed = s.materials_changed = false;
+
+    // The scene: the CPU render once it has a pass of this view's size, else OpenGL.
+    glViewport(0, 0, fw, fh);
+    const Color bg =
+        clamp01(environment.radiance(glm::normalize(camera.look_at - camera.position)));
+    glClearColor(static_cast<float>(bg.r), static_cast<float>(bg.g), static_cast<float>(bg.b), 1);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    std::vector<unsigned char> rgb;
+    int cw = 0, ch = 0, spp = 0;
+    const bool cpu_image =
+        s.cpu_on && s.preview.latest(&rgb, &cw, &ch, &spp) && cw == fw && ch == fh;
+    if (cpu_image)
+      draw_cpu_image(rgb, cw, ch);
+    else
+      s.renderer->draw(make_gl_view(camera, bounds));
+    if (s.cpu_on)
+      s.cpu_status = !s.preview.error().empty()
+                         ? "error: " + s.preview.error()
+                         : fmt::format("{}: {} spp{}", s.cpu_integrator, spp,
+                                       s.preview.done() ? " (done)" : ", refining");
+    if (s.save_requested) {
+      s.save_requested = false;
+      try {
+        save(s, s.save_path, read_back_buffer(fw, fh));
+      } catch (const InputError& e) {
+        s.save_message = e.what();
+      }
+    }
+    // With --frames, a shown CPU render must be finished before frames count.
+    const bool counts = o.frames > 0 && (!s.cpu_on || (s.preview.done() && cpu_image) ||
+                                         !s.preview.error().empty());
+    const bool last_frame = counts && frame + 1 >= o.frames;
+    if (last_frame && !o.save.empty()) save(s, o.save, read_back_buffer(fw, fh));
+
+    ImGui::Render();
+    ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());
+    check_gl_error("drawing a frame");
+    if (last_frame && !o.screenshot.empty()) {
+      write_png(o.screenshot, read_back_buffer(fw, fh));
+      log_info("view: wrote {} after {} frames", o.screenshot, o.frames);
+    }
+    glfwSwapBuffers(window);
+    const auto now = std::chrono::steady_clock::now();
+    const double ms = std::chrono::duration<double, std::milli>(now - last).count();
+    last = now;
+    s.frame_ms = s.frame_ms == 0.0 ? ms : 0.9 * s.frame_ms + 0.1 * ms;
+    if (counts) ++frame;
+    if (last_frame) break;
   }
-  s.preview.stop();
-  s.renderer.reset();
-  ImGui_ImplOpenGL2_Shutdown();
-  ImGui_ImplGlfw_Shutdown();
-  ImGui::DestroyContext();
-  glfwDestroyWindow(window);
-  return status;
+  const double total_s = std::chrono::duration<double>(last - first).count();
+  if (frame > 0)
+    log_info("view: {} frames in {:.2f} s: {:.2f} ms/frame ({:.1f} fps), {} triangles", frame,
+             total_s, 1000.0 * total_s / frame, frame / total_s, s.renderer->triangle_count());
+  return 0;
 }
 
 }  // namespace candela

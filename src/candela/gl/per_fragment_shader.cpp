@@ -42,8 +42,15 @@ std::string per_fragment_fragment_source(int light_count, bool local_viewer, boo
   // (P_pliV . s_dli)^s_rli inside the cone (0 outside, 1 for cutoff 180), h_i = VP_pli + VP_e
   // normalised, VP_e = unit vector to the eye (local viewer) or (0, 0, 1), f_i = 1 if
   // n . VP_pli > 0. The result is clamped to [0, 1] (section 2.14.6).
+  // One call per light with a constant index (llvmpipe runs a loop over gl_LightSource[i] with a
+  // dynamic index several times slower); bit i of the skip mask is floor(mask / 2^i) mod 2.
+  std::string calls;
+  for (int i = 0; i < light_count; ++i)
+    calls += fmt::format(
+        "  if (mod(floor(v_skip_lights / {}.0), 2.0) < 1.0) c += light_term(gl_LightSource[{}], n, "
+        "v);\n",
+        1u << i, i);
   return fmt::format(R"(#version 120
-#define LIGHTS {}
 #define LOCAL_VIEWER {}
 #define TWO_SIDED {}
 varying vec3 v_position;
@@ -56,49 +63,42 @@ varying vec3 v_emission_back;
 varying float v_skip_lights;
 // x^e with 0^0 = 1 (GLSL leaves pow(0, e) undefined).
 float power(float x, float e) {{ return e == 0.0 ? 1.0 : (x > 0.0 ? pow(x, e) : 0.0); }}
+vec3 light_term(gl_LightSourceParameters light, vec3 n, vec3 v) {{
+  vec4 lp = light.position;
+  vec3 l = lp.w == 0.0 ? normalize(lp.xyz) : lp.xyz - v_position;
+  float att = 1.0;
+  if (lp.w != 0.0) {{
+    float d = length(l);
+    l /= d;
+    att = 1.0 / (light.constantAttenuation + light.linearAttenuation * d +
+                 light.quadraticAttenuation * d * d);
+  }}
+  if (light.spotCutoff != 180.0) {{
+    float cos_axis = dot(-l, normalize(light.spotDirection));
+    att *= cos_axis >= light.spotCosCutoff ? power(max(cos_axis, 0.0), light.spotExponent) : 0.0;
+  }}
+  if (att == 0.0) return vec3(0.0);
+  vec3 term = v_ambient * light.ambient.rgb;
+  float n_dot_l = dot(n, l);
+  if (n_dot_l > 0.0) {{
+    term += n_dot_l * v_diffuse * light.diffuse.rgb;
+    vec3 h = l + v;
+    float len = length(h);
+    if (len > 0.0)
+      term += power(max(dot(n, h / len), 0.0), v_specular.w) * v_specular.rgb * light.specular.rgb;
+  }}
+  return att * term;
+}}
 void main() {{
   vec3 n = normalize(v_normal);
   if (TWO_SIDED == 1 && !gl_FrontFacing) n = -n;
   vec3 v = LOCAL_VIEWER == 1 ? normalize(-v_position) : vec3(0.0, 0.0, 1.0);
   vec3 c = (gl_FrontFacing ? v_emission_front : v_emission_back) +
            v_ambient * gl_LightModel.ambient.rgb;
-  float skip = v_skip_lights;
-  for (int i = 0; i < LIGHTS; ++i) {{
-    bool skipped = mod(skip, 2.0) >= 1.0;  // bit i of the mask
-    skip = floor(skip * 0.5);
-    if (skipped) continue;
-    vec4 lp = gl_LightSource[i].position;
-    vec3 l = lp.w == 0.0 ? normalize(lp.xyz) : lp.xyz - v_position;
-    float att = 1.0;
-    if (lp.w != 0.0) {{
-      float d = length(l);
-      l /= d;
-      att = 1.0 / (gl_LightSource[i].constantAttenuation +
-                   gl_LightSource[i].linearAttenuation * d +
-                   gl_LightSource[i].quadraticAttenuation * d * d);
-    }}
-    if (gl_LightSource[i].spotCutoff != 180.0) {{
-      float cos_axis = dot(-l, normalize(gl_LightSource[i].spotDirection));
-      att *= cos_axis >= gl_LightSource[i].spotCosCutoff
-                 ? power(max(cos_axis, 0.0), gl_LightSource[i].spotExponent) : 0.0;
-    }}
-    if (att == 0.0) continue;
-    vec3 term = v_ambient * gl_LightSource[i].ambient.rgb;
-    float n_dot_l = dot(n, l);
-    if (n_dot_l > 0.0) {{
-      term += n_dot_l * v_diffuse * gl_LightSource[i].diffuse.rgb;
-      vec3 h = l + v;
-      float len = length(h);
-      if (len > 0.0)
-        term += power(max(dot(n, h / len), 0.0), v_specular.w) * v_specular.rgb *
-                gl_LightSource[i].specular.rgb;
-    }}
-    c += att * term;
-  }}
-  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+{}  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
 }}
 )",
-                     light_count, local_viewer ? 1 : 0, two_sided ? 1 : 0);
+                     local_viewer ? 1 : 0, two_sided ? 1 : 0, calls);
 }
 
 }  // namespace candela

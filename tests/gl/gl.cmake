@@ -1,7 +1,8 @@
 # The OpenGL backend (src/candela/gl/) against `local` and `radiosity`, headless through EGL
-# surfaceless (DISPLAY cleared, as on CI). Label `gl`, not `unit`, so scripts/sanitize.sh (which
-# allocations of its JIT and winsys until exit, which LeakSanitizer reports (so
-# scripts/sanitize.sh, which runs `-L unit`, leaves these out).
+# surfaceless (DISPLAY cleared, as on CI). Label `gl`, not `unit`: under scripts/sanitize.sh's
+# ASan + UBSan build these tests pass without a sanitizer error, but LeakSanitizer then reports
+# 560 bytes in 10 allocations made from llvmpipe's JIT-compiled code (frames in no module; none in
+# candela), so the sanitizer run, which takes `-L unit`, leaves them out.
 function(candela_add_gl_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE candela GTest::gtest GTest::gtest_main OpenGL::OpenGL)

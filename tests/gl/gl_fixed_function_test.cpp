@@ -50,8 +50,7 @@ const char* const kQuads = R"({
   ]
 })";
 
-std::vector<bool> away_from_silhouettes(const Scene& scene,
-                                        const std::vector<std::optional<Hit>>& hits,
+std::vector<bool> away_from_silhouettes(const std::vector<std::optional<Hit>>& hits,
                                         int* left_out) {
   const auto edges = near_change(64, 64, [&](int x, int y) {
     const auto& h = hits[static_cast<size_t>(y) * 64 + x];
@@ -63,7 +62,6 @@ std::vector<bool> away_from_silhouettes(const Scene& scene,
     include[i] = hits[i] && !edges[i];
     *left_out += hits[i] && edges[i] ? 1 : 0;
   }
-  (void)scene;
   return include;
 }
 
@@ -71,7 +69,7 @@ TEST(GlFixedFunction, FlatQuadsUnderDirectionalLightsMatchLocal) {
   const Scene scene = scene_from(kQuads);
   const Accel accel(scene);
   int left_out = 0;
-  const auto include = away_from_silhouettes(scene, centre_hits(scene, accel), &left_out);
+  const auto include = away_from_silhouettes(centre_hits(scene, accel), &left_out);
   const auto d = max_difference(*render(scene, "gl"), *render(scene, "local"),
                                 [&](int x, int y) { return include[y * 64 + x]; });
   std::printf(
@@ -106,7 +104,7 @@ TEST(GlFixedFunction, DifferenceFromLocalIsGouraudInterpolation) {
   const Accel accel(scene);
   const auto hits = centre_hits(scene, accel);
   int left_out = 0;
-  const auto include = away_from_silhouettes(scene, hits, &left_out);
+  const auto include = away_from_silhouettes(hits, &left_out);
   const std::vector<LocalLight> lights = make_local_lights(scene);
 
   Film gouraud(64, 64);

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "candela/gl/viewer/viewer.h"
+
 namespace candela::cli {
 
 struct RenderOptions {
@@ -17,6 +19,7 @@ struct RenderOptions {
   std::optional<double> time_s;
   std::string resume;
   std::string radiosity_export;
+  bool gl_per_pixel = false;
   std::string paths;
   std::vector<std::string> lpe;  // NAME=EXPR
   std::optional<int> max_depth;
@@ -45,6 +48,14 @@ struct CompareOptions {
 void add_compare_command(CLI::App& app, CompareOptions& options);
 // Exit status 0 if every pair agrees, 2 if some pair differs.
 int run_compare(const CompareOptions& options);
+
+struct ViewOptions {
+  ViewerOptions viewer;
+  bool per_pixel = false;
+  std::vector<int> size;  // WIDTH, HEIGHT
+};
+void add_view_command(CLI::App& app, ViewOptions& options);
+int run_view(ViewOptions& options);
 
 struct InfoOptions {
   std::string scene;

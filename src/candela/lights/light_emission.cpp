@@ -60,10 +60,9 @@ std::optional<EmissionSample> LightSampler::sample_emission(double u_pick, const
                                                             const Vec2& u_direction) const {
   const Impl& m = *impl_;
   std::optional<EmissionSample> result;
-  if (m.lights.empty()) return result;
-  const int light = static_cast<int>(m.pick.sample_discrete(u_pick));
-  const double pick = m.pick_pmf(light);
-  if (!(pick > 0.0)) return result;
+  double pick = 0.0;
+  const int light = m.pick_light(u_pick, &pick);
+  if (light < 0) return result;
   const Entry& entry = m.lights[light];
   EmissionSample& s = result.emplace();
   s.light = light;

@@ -324,10 +324,9 @@ std::optional<LightSample> LightSampler::sample(const Vec3& p, double u_pick, co
                                                 const Vec3& side) const {
   const Impl& m = *impl_;
   std::optional<LightSample> result;  // the one object returned (NRVO), filled in place
-  if (m.lights.empty()) return result;
-  const int light = static_cast<int>(m.pick.sample_discrete(u_pick));
-  const double pick = m.pick_pmf(light);
-  if (!(pick > 0.0)) return result;
+  double pick = 0.0;
+  const int light = m.pick_light(u_pick, &pick);
+  if (light < 0) return result;
   const Entry& entry = m.lights[light];
   LightSample& r = result.emplace();
   const auto fail = [&result]() -> std::optional<LightSample>& {

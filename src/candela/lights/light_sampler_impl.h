@@ -78,6 +78,13 @@ struct LightSampler::Impl {
     powers.push_back(solid * luminance(d.intensity));
     points.push_back(d);
   }
+  // The light picked by power with u_pick and its probability; -1 if none can be picked.
+  int pick_light(double u_pick, double* pmf) const {
+    if (lights.empty()) return -1;
+    const int light = static_cast<int>(pick.sample_discrete(u_pick));
+    *pmf = pick_pmf(light);
+    return *pmf > 0.0 ? light : -1;
+  }
   double pick_pmf(int light) const {
     return light >= 0 && light < static_cast<int>(lights.size())
                ? pick.pmf(static_cast<size_t>(light))

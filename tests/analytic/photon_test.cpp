@@ -32,6 +32,20 @@ TEST(PhotonCornellBox, PhotonAndSppmAgreeWithPath) {
   set_log_level(LogLevel::kInfo);
 }
 
+// render.max_depth 1 is direct light only, for photon and sppm as for path.
+TEST(PhotonDepth, MaxDepthOneIsDirectLightAsInPath) {
+  set_log_level(LogLevel::kWarning);
+  const auto scene = [] {
+    auto s = scene_file("scenes/cornell_box.json", 32, 32);
+    s->render.max_depth = 1;
+    return s;
+  };
+  const auto path = render(scene(), "path", 256);
+  expect_agreement(path.film(), render(scene(), "photon", 64).film(), "photon, max_depth 1");
+  expect_agreement(path.film(), render(scene(), "sppm", 64).film(), "sppm, max_depth 1");
+  set_log_level(LogLevel::kInfo);
+}
+
 // colour_bleeding.json (a red carpet in a white room: light reflected by the carpet tints the
 // walls, L D D E) at 32 x 24: photon with final gathering against path, as for the Cornell box.
 TEST(PhotonColourBleeding, AgreesWithPath) {
@@ -126,7 +140,7 @@ TEST(PhotonCaustic, CausticRegionAgreesWithPath) {
 }
 
 // --- A mirror caustic with a closed form: a point light I at height 1 over a diffuse floor
-// (rho = 0.5) under a horizontal mirror (reflectance 0.9) at height 2. With max_depth 1 the
+// (rho = 0.5) under a horizontal mirror (reflectance 0.9) at height 2. With max_depth 2 the
 // floor receives direct light I cos / d^2 and the mirror's caustic, the light of the mirror image
 // at height 3 times the reflectance: L = rho/pi (I / d^3 + 0.9 I 3 / d'^3), d, d' the distances
 // to (0, 1, 0) and (0, 3, 0). Path tracing cannot render it (a point light seen in a mirror).
@@ -134,7 +148,7 @@ TEST(SppmConvergence, MirrorCausticErrorFallsWithPasses) {
   set_log_level(LogLevel::kWarning);
   const char* json = R"({
     "camera": {"position": [0, 1.2, 4.5], "look_at": [0, 0, 0], "fov": 40, "resolution": [48, 48]},
-    "render": {"max_depth": 1, "sppm": {"photons": 100000, "radius": 0.1}},
+    "render": {"max_depth": 2, "sppm": {"photons": 100000, "radius": 0.1}},
     "materials": {"floor": {"type": "diffuse", "albedo": [0.5, 0.5, 0.5]},
                   "mirror": {"type": "mirror", "reflectance": [0.9, 0.9, 0.9]}},
     "lights": [{"type": "point", "position": [0, 1, 0], "intensity": [1, 1, 1],

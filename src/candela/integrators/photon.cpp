@@ -224,11 +224,15 @@ PhotonIntegrator::Parts PhotonIntegrator::radiance(const Ray& ray, Pcg32& rng, u
     estimate(maps_.global, &parts.indirect);
     return parts;
   }
+  // render.max_depth counts bounces as for `path`: 1 is direct light, 2 adds caustics and
+  // one indirect bounce.
+  if (max_depth_ < 1) return parts;
   const BsdfLobes direct = direct_lighting(*accel_, *lights_, *v, rng, rays);
   parts.direct = v->beta * direct.sum();
   if (lpe_out) eye.add_lobes(eye.light(), direct, v->beta, lpe_out);
+  if (max_depth_ < 2) return parts;
   estimate(maps_.caustic, &parts.caustic);
-  if (max_depth_ >= 2) parts.indirect = v->beta * gather(*v, rng, rays, lpe_out);
+  parts.indirect = v->beta * gather(*v, rng, rays, lpe_out);
   return parts;
 }
 

@@ -115,6 +115,9 @@ void SppmIntegrator::photon_pass(int pass, RenderControl& control) {
             if (e.depth == 0 || e.bsdf.is_delta_only()) return true;
             for (const uint32_t k : grid.candidates(e.hit.p)) {
               const PixelState& px = pixels_[k];
+              // render.max_depth counts the bounces of the whole path, as in `path`: the
+              // photon's, the visible point's and the eye chain's.
+              if (e.depth + 1 + px.vp->specular_bounces > max_depth_) continue;
               const Vec3 d = px.vp->hit.p - e.hit.p;
               if (glm::dot(d, d) >= px.radius * px.radius) continue;
               if (glm::dot(px.vp->n_side, e.n_side) < normal_cos_) continue;

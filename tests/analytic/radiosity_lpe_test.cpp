@@ -27,21 +27,7 @@ constexpr double kE = 1.0, kRho = 0.6;  // emitted radiosity (W/m^2) and reflect
 
 // Six inward-facing emitting diffuse quads around the camera (as radiosity_test's closed box).
 std::string closed_box() {
-  std::string shapes;
-  const double lo = -1, hi = 1;
-  const std::array<std::array<Vec3, 4>, 6> faces = {{
-      {Vec3(lo, lo, lo), Vec3(lo, lo, hi), Vec3(hi, lo, hi), Vec3(hi, lo, lo)},
-      {Vec3(lo, hi, lo), Vec3(hi, hi, lo), Vec3(hi, hi, hi), Vec3(lo, hi, hi)},
-      {Vec3(lo, lo, lo), Vec3(hi, lo, lo), Vec3(hi, hi, lo), Vec3(lo, hi, lo)},
-      {Vec3(lo, lo, hi), Vec3(lo, hi, hi), Vec3(hi, hi, hi), Vec3(hi, lo, hi)},
-      {Vec3(lo, lo, lo), Vec3(lo, hi, lo), Vec3(lo, hi, hi), Vec3(lo, lo, hi)},
-      {Vec3(hi, lo, lo), Vec3(hi, lo, hi), Vec3(hi, hi, hi), Vec3(hi, hi, lo)},
-  }};
-  for (const auto& f : faces)
-    shapes += fmt::format(
-        R"({}{{"type": "quad", "vertices": [[{},{},{}],[{},{},{}],[{},{},{}],[{},{},{}]], "material": "m"}})",
-        shapes.empty() ? "" : ", ", f[0].x, f[0].y, f[0].z, f[1].x, f[1].y, f[1].z, f[2].x, f[2].y,
-        f[2].z, f[3].x, f[3].y, f[3].z);
+  const std::string shapes = test::closed_box_quads("m");
   return fmt::format(R"({{
     "camera": {{"position": [0.2, -0.1, 0.9], "look_at": [-0.3, 0.2, -1], "fov": 70, "resolution": [16, 16]}},
     "render": {{"spp": 2, "radiosity": {{"patches": 200, "tolerance": 1e-9}}}},

@@ -5,6 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fmt/format.h>
+
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <memory>
@@ -50,6 +53,27 @@ inline std::unique_ptr<Scene> scene_file(const std::string& name, int width, int
   scene->camera.width = width;
   scene->camera.height = height;
   return scene;
+}
+
+// The six inward-facing quads of the cube [-1, 1]^3 with material `material`, as the JSON
+// elements of a "shapes" array (a closed box: every ray from inside hits it).
+inline std::string closed_box_quads(const std::string& material) {
+  std::string shapes;
+  const double lo = -1, hi = 1;
+  const std::array<std::array<Vec3, 4>, 6> faces = {{
+      {Vec3(lo, lo, lo), Vec3(lo, lo, hi), Vec3(hi, lo, hi), Vec3(hi, lo, lo)},
+      {Vec3(lo, hi, lo), Vec3(hi, hi, lo), Vec3(hi, hi, hi), Vec3(lo, hi, hi)},
+      {Vec3(lo, lo, lo), Vec3(hi, lo, lo), Vec3(hi, hi, lo), Vec3(lo, hi, lo)},
+      {Vec3(lo, lo, hi), Vec3(lo, hi, hi), Vec3(hi, hi, hi), Vec3(hi, lo, hi)},
+      {Vec3(lo, lo, lo), Vec3(lo, hi, lo), Vec3(lo, hi, hi), Vec3(lo, lo, hi)},
+      {Vec3(hi, lo, lo), Vec3(hi, lo, hi), Vec3(hi, hi, hi), Vec3(hi, hi, lo)},
+  }};
+  for (const auto& f : faces)
+    shapes += fmt::format(
+        R"({}{{"type": "quad", "vertices": [[{},{},{}],[{},{},{}],[{},{},{}],[{},{},{}]], "material": "{}"}})",
+        shapes.empty() ? "" : ", ", f[0].x, f[0].y, f[0].z, f[1].x, f[1].y, f[1].z, f[2].x, f[2].y,
+        f[2].z, f[3].x, f[3].y, f[3].z, material);
+  return shapes;
 }
 
 inline void expect_agreement(const Film& reference, const Film& film, const char* what) {

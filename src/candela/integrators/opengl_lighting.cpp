@@ -4,25 +4,6 @@
 
 namespace candela {
 
-LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
-  LightGeometry g;
-  if (light.kind == LocalLight::Kind::kDirectional) {
-    g.to_light = -light.direction;  // position (x, y, z, 0): VP_pli = unit(x, y, z)
-    return g;
-  }
-  const Vec3 d = light.position - p;
-  g.distance = glm::length(d);
-  g.to_light = d / g.distance;
-  const Vec3& k = light.attenuation;
-  g.attenuation = 1.0 / (k.x + k.y * g.distance + k.z * g.distance * g.distance);
-  if (light.kind == LocalLight::Kind::kSpot) {
-    const double cos_axis = glm::dot(-g.to_light, light.direction);  // P_pliV . s_dli
-    g.spot =
-        cos_axis >= light.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), light.exponent) : 0.0;
-  }
-  return g;
-}
-
 OpenGLLightParts opengl_light_parts(const OpenGLCoefficients& k, const LocalLight& light,
                                     const LightGeometry& g, const Vec3& n, const Vec3& v,
                                     bool lit) {

@@ -10,16 +10,6 @@
 
 namespace candela {
 
-// Where light i is seen from surface point p: unit direction to the light VP_pli, distance,
-// attenuation att_i and spot factor spot_i (spec section 2.14.1).
-struct LightGeometry {
-  Vec3 to_light{0.0};
-  double distance = kInfinity;
-  double attenuation = 1.0;  // 1/(k0 + k1 d + k2 d^2) for positional lights, 1 for directional
-  double spot = 1.0;         // (P_pliV . s_dli)^s_rli inside the cone, 0 outside, 1 if 180
-};
-LightGeometry light_geometry(const LocalLight& light, const Vec3& p);
-
 // One light's term of the OpenGL equation at p with unit normal n and unit viewer direction v
 // (VP_e for a local viewer, (0,0,1) in eye space for the infinite viewer):
 //   att spot [a_cm a_cl + (n.l)+ d_cm d_cl + f (n.h)+^s_rm s_cm s_cl],  h = normalize(l + v),

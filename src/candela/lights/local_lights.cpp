@@ -5,6 +5,7 @@
 #include <tuple>
 
 #include "candela/core/log.h"
+#include "candela/core/math.h"
 #include "candela/core/overloaded.h"
 
 namespace candela {
@@ -87,7 +88,7 @@ void add_mesh_emitters(const Scene& scene, const TriangleMeshShape& mesh, int sh
 
 }  // namespace
 
-std::vector<LocalLight> make_local_lights(const Scene& scene) {
+std::vector<LocalLight> scene_local_lights(const Scene& scene) {
   std::vector<LocalLight> lights;
   for (const Light& light : scene.lights) {
     std::visit(Overloaded{[&](const PointLight& p) {
@@ -126,6 +127,11 @@ std::vector<LocalLight> make_local_lights(const Scene& scene) {
                           [](const EnvironmentLight&) {}},
                light);
   }
+  return lights;
+}
+
+std::vector<LocalLight> make_local_lights(const Scene& scene) {
+  std::vector<LocalLight> lights = scene_local_lights(scene);
   for (size_t i = 0; i < scene.shapes.size(); ++i) {
     const Shape& shape = scene.shapes[i];
     if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
@@ -141,6 +147,25 @@ std::vector<LocalLight> make_local_lights(const Scene& scene) {
     }
   }
   return lights;
+}
+
+LightGeometry light_geometry(const LocalLight& light, const Vec3& p) {
+  LightGeometry g;
+  if (light.kind == LocalLight::Kind::kDirectional) {
+    g.to_light = -light.direction;  // position (x, y, z, 0): VP_pli = unit(x, y, z)
+    return g;
+  }
+  const Vec3 d = light.position - p;
+  g.distance = glm::length(d);
+  g.to_light = d / g.distance;
+  const Vec3& k = light.attenuation;
+  g.attenuation = 1.0 / (k.x + k.y * g.distance + k.z * g.distance * g.distance);
+  if (light.kind == LocalLight::Kind::kSpot) {
+    const double cos_axis = glm::dot(-g.to_light, light.direction);  // P_pliV . s_dli
+    g.spot =
+        cos_axis >= light.cos_cutoff ? pow_exponent(std::max(cos_axis, 0.0), light.exponent) : 0.0;
+  }
+  return g;
 }
 
 }  // namespace candela

@@ -28,6 +28,20 @@ struct LocalLight {
 
 std::vector<LocalLight> make_local_lights(const Scene& scene);
 
+// The scene's own point, spot and directional lights alone (no emitter stand-ins): those that
+// `radiosity` shoots directly (its emitters are patches).
+std::vector<LocalLight> scene_local_lights(const Scene& scene);
+
+// Where light i is seen from surface point p: unit direction to the light VP_pli, distance,
+// attenuation att_i and spot factor spot_i (spec section 2.14.1).
+struct LightGeometry {
+  Vec3 to_light{0.0};
+  double distance = kInfinity;
+  double attenuation = 1.0;  // 1/(k0 + k1 d + k2 d^2) for positional lights, 1 for directional
+  double spot = 1.0;         // (P_pliV . s_dli)^s_rli inside the cone, 0 outside, 1 if 180
+};
+LightGeometry light_geometry(const LocalLight& light, const Vec3& p);
+
 // A flat Lambertian emitter of intensity I_0 = L_e A along `axis` seen as a point:
 // I(theta) = I_0 cos(theta), i.e. a spot light with cutoff 90 and exponent 1.
 LocalLight spot_emitter(const Vec3& position, const Vec3& axis, const Color& intensity, int shape);

@@ -12,61 +12,23 @@
 
 namespace candela {
 
-DirectLights::DirectLights(const Scene& scene) : environment_(scene) {
-  for (const Light& l : scene.lights)
-    if (!std::holds_alternative<EnvironmentLight>(l)) lights_.push_back(l);
-}
-
-namespace {
-
-// DESIGN.md section 2: f(d) = 1/(a + b d + c d^2).
-double attenuation(const Vec3& abc, double d) {
-  const double denom = abc.x + abc.y * d + abc.z * d * d;
-  return denom > 0.0 ? 1.0 / denom : 0.0;
-}
-
-}  // namespace
+DirectLights::DirectLights(const Scene& scene)
+    : lights_(scene_local_lights(scene)), environment_(scene) {}
 
 Color DirectLights::irradiance(const Accel& accel, const Vec3& x, const Vec3& n,
                                uint64_t* rays) const {
+  // Irradiance I att spot cos(theta) of each visible light (DESIGN.md section 2; the geometry as
+  // `local` computes it, OpenGL 2.1 section 2.14.1), E cos(theta) for directional lights.
   Color e(0.0);
-  for (const Light& light : lights_) {
-    Vec3 position(0.0);
-    Color intensity(0.0);
-    Vec3 att(0.0, 0.0, 1.0);
-    double spot = 1.0;
-    if (const auto* d = std::get_if<DirectionalLight>(&light)) {
-      const Vec3 wi = -d->direction;
-      const double cos_theta = glm::dot(n, wi);
-      if (cos_theta <= 0.0) continue;
-      ++*rays;
-      if (accel.occluded(spawn_ray(x, n, wi))) continue;
-      e += d->intensity * cos_theta;
-      continue;
-    }
-    if (const auto* p = std::get_if<PointLight>(&light)) {
-      position = p->position;
-      intensity = p->intensity;
-      att = p->attenuation;
-    } else if (const auto* s = std::get_if<SpotLight>(&light)) {
-      position = s->position;
-      intensity = s->intensity;
-      att = s->attenuation;
-      if (s->cutoff_deg != 180.0) {
-        // OpenGL 2.1 section 2.14.1: (P_pli V . s_dli)^s_rli inside the cone, inclusive.
-        const double cos_alpha = glm::dot(glm::normalize(x - position), s->direction);
-        if (cos_alpha < std::cos(radians(s->cutoff_deg))) continue;
-        spot = s->exponent == 0.0 ? 1.0 : std::pow(std::max(0.0, cos_alpha), s->exponent);
-      }
-    }
-    const Vec3 to = position - x;
-    const double dist = glm::length(to);
-    if (!(dist > 0.0)) continue;
-    const double cos_theta = glm::dot(n, to) / dist;
-    if (cos_theta <= 0.0) continue;
+  for (const LocalLight& light : lights_) {
+    const LightGeometry g = light_geometry(light, x);
+    const double scale = g.attenuation * g.spot * glm::dot(n, g.to_light);
+    if (!(scale > 0.0) || !std::isfinite(scale)) continue;
     ++*rays;
-    if (accel.occluded(shadow_ray_to(x, n, position))) continue;
-    e += intensity * (spot * attenuation(att, dist) * cos_theta);
+    const Ray shadow = light.kind == LocalLight::Kind::kDirectional
+                           ? spawn_ray(x, n, g.to_light)
+                           : shadow_ray_to(x, n, light.position);
+    if (!accel.occluded(shadow)) e += light.diffuse * scale;
   }
   return e;
 }

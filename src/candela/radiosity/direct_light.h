@@ -10,6 +10,7 @@
 
 #include "candela/geometry/accel.h"
 #include "candela/lights/environment.h"
+#include "candela/lights/local_lights.h"
 #include "candela/radiosity/patch_mesh.h"
 
 namespace candela {
@@ -30,7 +31,7 @@ class DirectLights {
   Color environment(const Vec3& d) const { return environment_.radiance(d); }
 
  private:
-  std::vector<Light> lights_;  // point, spot, directional
+  std::vector<LocalLight> lights_;  // the scene's point, spot and directional lights
   Environment environment_;
 };
 

@@ -112,19 +112,14 @@ std::optional<EmissionSample> LightSampler::sample_emission(double u_pick, const
       Vec3 p, n;
       Color radiance;
       bool two_sided = false;
-      // u_position.x picks the triangle (and is reused within it), u_direction.x the side.
+      // u_position picks the point (AreaData::sample_point), u_direction.x the side.
       if (a.sphere) {
         n = sample_uniform_sphere(u_position);
         p = a.center + a.radius * n;
         radiance = a.radiance[0];
         two_sided = a.two_sided[0] != 0;
       } else {
-        double ux = 0.0;
-        const size_t k = a.by_area.sample_discrete(u_position.x, nullptr, &ux);
-        const std::array<Vec3, 3>& v = a.triangles[k];
-        const double su = std::sqrt(ux);
-        const double b0 = 1.0 - su, b1 = u_position.y * su;
-        p = b0 * v[0] + b1 * v[1] + (1.0 - b0 - b1) * v[2];
+        const size_t k = a.sample_point(u_position, &p);
         n = a.normals[k];
         radiance = a.radiance[k];
         two_sided = a.two_sided[k] != 0;

@@ -110,14 +110,7 @@ bool LightSampler::Impl::sample_area(const AreaData& a, const Vec3& p, const Vec
       s.pdf = area_to_solid_angle_pdf(p, s.p_light, n, a.area);
     }
   } else {
-    // A triangle by area, then a point uniform on it by the square-root barycentric map
-    // (pbrt 3e section 13.6.5; Turk 1990): a point uniform by area over the shape, pdf 1/A.
-    double ux = 0.0;
-    const size_t k = a.by_area.sample_discrete(u.x, nullptr, &ux);
-    const std::array<Vec3, 3>& v = a.triangles[k];
-    const double su = std::sqrt(ux);
-    const double b0 = 1.0 - su, b1 = u.y * su;
-    s.p_light = b0 * v[0] + b1 * v[1] + (1.0 - b0 - b1) * v[2];
+    const size_t k = a.sample_point(u, &s.p_light);  // uniform by area, pdf 1/A
     const Vec3 d = s.p_light - p;
     const double d2 = glm::dot(d, d);
     if (!(d2 > 0.0)) return false;

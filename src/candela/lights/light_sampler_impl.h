@@ -3,6 +3,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <vector>
 
 #include "candela/core/distribution.h"
@@ -48,6 +49,19 @@ struct AreaData {
   std::vector<char> two_sided;  // per triangle (a sphere: one entry)
   bool any_two_sided = false;
   Distribution1D by_area;  // picks a triangle in proportion to its area
+
+  // A triangle by area with u.x, then a point uniform on it by the square-root barycentric map
+  // (pbrt 3e section 13.6.5; Turk 1990): a point uniform by area over the shape, pdf 1/A.
+  // Returns the triangle's index.
+  size_t sample_point(const Vec2& u, Vec3* p) const {
+    double ux = 0.0;
+    const size_t k = by_area.sample_discrete(u.x, nullptr, &ux);
+    const std::array<Vec3, 3>& v = triangles[k];
+    const double su = std::sqrt(ux);
+    const double b0 = 1.0 - su, b1 = u.y * su;
+    *p = b0 * v[0] + b1 * v[1] + (1.0 - b0 - b1) * v[2];
+    return k;
+  }
 };
 
 // The integral over the sphere of the OpenGL spot factor max(cos, 0)^e inside the cutoff cone:

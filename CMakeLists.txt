@@ -31,6 +31,12 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# Interchange (DESIGN.md section 6): PLY and friends, Mitsuba's XML, glTF 2.0, Mitsuba's
+# zlib-compressed .serialized meshes.
+find_package(assimp REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL GLX)
 find_package(glfw3 3.3 REQUIRED)

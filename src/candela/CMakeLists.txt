@@ -12,6 +12,7 @@ target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela
   PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
   PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+          assimp::assimp pugixml::pugixml TinyGLTF::TinyGLTF ZLIB::ZLIB
           # gl/: headless OpenGL through EGL (../shared/notes/opengl.md, "CMake").
           OpenGL::OpenGL OpenGL::EGL)
 

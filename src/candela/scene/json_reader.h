@@ -18,6 +18,7 @@
 
 #include "candela/core/math.h"
 #include "candela/core/spectrum.h"
+#include "candela/scene/scene.h"
 
 namespace candela::scene_json {
 
@@ -27,6 +28,7 @@ using Json = nlohmann::ordered_json;
 struct FileContext {
   std::string file;              // the scene path as the user gave it (used in messages)
   std::filesystem::path folder;  // absolute folder of the scene file, for relative file names
+  const MeshTable* meshes = nullptr;  // an importer's in-memory meshes (ply shapes look here first)
 };
 
 // Parses JSON text. Syntax errors, numbers that overflow a double (1e999) and duplicate keys

@@ -220,6 +220,10 @@ struct TriangleMeshShape {
   int material = 0;
 };
 
+// Meshes held in memory by an importer, by the absolute path its `ply` shapes name
+// (scene/importers/imported_scene.h).
+using MeshTable = std::map<std::string, TriangleMeshShape>;
+
 struct Shape {
   std::string type;     // as written: sphere, quad, polygon, mesh, obj
   std::string pointer;  // JSON pointer, e.g. /shapes/3
@@ -237,6 +241,9 @@ struct Scene {
   std::vector<Shape> shapes;
   std::vector<Texture> textures;      // indexed by ColorParam::texture
   std::vector<Image> texture_images;  // indexed by Texture::image; linear RGB
+  // Imported scenes (scene/importers/): the format read, and what could not be mapped exactly.
+  std::string format = "candela";
+  std::vector<std::string> import_notes;
 };
 
 int material_of_triangle(const TriangleMeshShape& mesh, int triangle);

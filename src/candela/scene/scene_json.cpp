@@ -161,15 +161,20 @@ const std::vector<std::string>& common_render_keys() {
   return keys;
 }
 
-Scene load_scene(const std::string& path) {
-  return load_scene_from_string(read_file(path), path);
+std::string read_scene_text(const std::string& path) {
+  return read_file(path);
 }
 
 Scene load_scene_from_string(const std::string& json_text, const std::string& path) {
-  const Json document = scene_json::parse_json(json_text, path);
+  return load_scene_document(scene_json::parse_json(json_text, path), path, nullptr);
+}
+
+Scene load_scene_document(const Json& document, const std::string& path,
+                          const MeshTable* meshes) {
   scene_json::FileContext context;
   context.file = path;
   context.folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
+  context.meshes = meshes;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
   root.check_keys({"camera", "render", "ambient", "materials", "lights", "shapes"});

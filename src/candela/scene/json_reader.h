@@ -29,6 +29,9 @@ struct FileContext {
   std::string file;              // the scene path as the user gave it (used in messages)
   std::filesystem::path folder;  // absolute folder of the scene file, for relative file names
   const MeshTable* meshes = nullptr;  // an importer's in-memory meshes (ply shapes look here first)
+  // Where `gltf` shapes put the first glTF camera they find, for a scene without "camera"
+  // (null: nowhere).
+  std::optional<CameraDesc>* gltf_camera = nullptr;
 };
 
 // Parses JSON text. Syntax errors, numbers that overflow a double (1e999) and duplicate keys

@@ -175,13 +175,16 @@ Scene load_scene_document(const Json& document, const std::string& path,
   context.file = path;
   context.folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
   context.meshes = meshes;
+  std::optional<CameraDesc> gltf_camera;  // the first camera of a gltf shape's file
+  context.gltf_camera = &gltf_camera;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
   root.check_keys({"camera", "render", "ambient", "materials", "lights", "shapes"});
 
   Scene scene;
   scene.path = path;
-  read_camera(root.required("camera"), scene.camera);
+  // "camera" may be left out when a gltf shape's file has one (DESIGN.md section 6).
+  if (root.has("camera")) read_camera(root.child("camera"), scene.camera);
   if (const auto render = root.optional("render")) read_render(*render, scene.render);
   scene.ambient = root.colour_or("ambient", scene.ambient);
   if (const auto materials = root.optional("materials"))
@@ -190,6 +193,10 @@ Scene load_scene_document(const Json& document, const std::string& path,
   if (const auto lights = root.optional("lights")) scene_json::read_lights(*lights, scene);
   if (const auto shapes = root.optional("shapes"))
     scene_json::read_shapes(*shapes, scene, file_material_count);
+  if (!root.has("camera")) {
+    if (!gltf_camera) root.required("camera");  // the error: missing required key 'camera'
+    scene.camera = *gltf_camera;
+  }
   if (scene.shapes.empty())
     throw InputError(fmt::format("{}: scene has no shapes (add some under \"shapes\")", path));
   return scene;

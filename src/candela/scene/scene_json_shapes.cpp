@@ -8,6 +8,7 @@
 
 #include "candela/core/error.h"
 #include "candela/scene/importers/obj_importer.h"
+#include "candela/scene/scene_json_meshfiles.h"
 #include "candela/scene/scene_json_parts.h"
 #include "candela/scene/transform.h"
 #include "candela/scene/triangulate.h"
@@ -16,14 +17,15 @@ namespace candela::scene_json {
 
 namespace {
 
-const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh", "obj"};
+const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh",
+                                              "obj",    "ply",  "gltf"};
 
 std::vector<std::string> shape_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
   if (type == "sphere") keys.insert(keys.end(), {"center", "radius"});
   if (type == "quad" || type == "polygon") keys.insert(keys.end(), {"vertices"});
   if (type == "mesh") keys.insert(keys.end(), {"positions", "indices", "normals", "uvs"});
-  if (type == "obj") keys.insert(keys.end(), {"file"});
+  if (type == "obj" || type == "ply" || type == "gltf") keys.insert(keys.end(), {"file"});
   keys.insert(keys.end(), {"material", "transform"});
   return keys;
 }
@@ -296,6 +298,14 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
     const std::optional<Transform> transform =
         shape.has("transform") ? std::optional(read_transform(shape.child("transform")))
                                : std::nullopt;
+    if (type == "gltf") {  // several shapes, materials and lights (scene_json_meshfiles.h)
+      const std::optional<int> material =
+          shape.has("material") ? std::optional(find_material(shape.child("material"), scene,
+                                                              file_material_count))
+                                : std::nullopt;
+      read_gltf_shape(shape, transform, material, scene);
+      continue;
+    }
     Shape out;
     out.type = type;
     out.pointer = shape.pointer();
@@ -319,7 +329,12 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
         mesh = read_obj(shape, scene, file_material_count);
       } else {
         const int material = find_material(shape.required("material"), scene, file_material_count);
-        mesh = type == "mesh" ? read_mesh(shape) : read_polygon(shape, type == "quad");
+        if (type == "ply") {
+          mesh = read_ply_shape(shape);
+          drop_degenerate(shape, mesh, shape.child("file"));
+        } else {
+          mesh = type == "mesh" ? read_mesh(shape) : read_polygon(shape, type == "quad");
+        }
         mesh.material = material;
       }
       if (transform) transform_mesh(mesh, *transform);

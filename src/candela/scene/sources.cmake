@@ -20,4 +20,10 @@ list(APPEND CANDELA_SOURCES
   # Tungsten
   ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten_importer.cpp
   # PLY / glTF / mesh files
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_meshfiles.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/ply_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/ply_writer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/gltf_importer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/gltf_accessors.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/gltf_materials.cpp
 )

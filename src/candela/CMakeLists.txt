@@ -12,7 +12,10 @@ target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela
   PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
   PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
-          assimp::assimp pugixml::pugixml TinyGLTF::TinyGLTF ZLIB::ZLIB
+          # TinyGLTF before assimp: assimp links Debian's libdraco, which exports its own,
+          # incompatible copy of tinygltf::TinyGLTF; the first library that the dynamic linker
+          # loads provides the symbols (docs/import/ply_gltf.md, "Build").
+          TinyGLTF::TinyGLTF assimp::assimp pugixml::pugixml ZLIB::ZLIB
           # gl/: headless OpenGL through EGL (../shared/notes/opengl.md, "CMake").
           OpenGL::OpenGL OpenGL::EGL)
 

@@ -142,8 +142,9 @@ uint64_t read_count(const char* p, int size, bool big_endian) {
 }
 
 std::string truncated(const PlyElement& e, uint64_t row) {
-  return fmt::format("truncated PLY file: the data ends in {} {} of {} (the header promises {})",
-                     e.name, row, e.count, e.count);
+  return fmt::format("truncated PLY file: it ends inside {} {} (counting from 0) of the {} that "
+                     "the header declares",
+                     e.name, row, e.count);
 }
 
 // Walks the body as the header describes it; throws when the file ends early.

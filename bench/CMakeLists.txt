@@ -10,7 +10,8 @@ add_executable(candela_bench
   radiosity_bench.cpp
   photon_bench.cpp
   light_bench.cpp
-  gl_bench.cpp)
+  gl_bench.cpp
+  ply_load_bench.cpp)
 target_link_libraries(candela_bench PRIVATE candela benchmark::benchmark benchmark::benchmark_main)
 target_compile_definitions(candela_bench PRIVATE
   CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -27,9 +27,9 @@ const TriangleMeshShape& mesh_of(const Scene& scene, std::size_t shape) {
 }
 
 void expect_near(const Vec3& a, const Vec3& b, const char* what) {
-  EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12) << what << ": (" << a.x << ", " << a.y << ", "
-                                               << a.z << ") vs (" << b.x << ", " << b.y << ", "
-                                               << b.z << ")";
+  EXPECT_NEAR(glm::length(a - b), 0.0, 1e-12)
+      << what << ": (" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y
+      << ", " << b.z << ")";
 }
 
 TEST(ImportGltf, NodeHierarchyAndPrimitives) {
@@ -96,8 +96,9 @@ TEST(ImportGltf, MaterialsMapToRoughDielectricAndTheDefault) {
   EXPECT_EQ(d.ior, 1.33);
   EXPECT_EQ(d.tint.value, Color(0.9, 1, 0.9));
   EXPECT_FALSE(glass.two_sided);
-  EXPECT_TRUE(contains(warnings, "/materials/1: KHR_materials_transmission 1 mapped to a smooth "
-                                 "dielectric of ior 1.33"));
+  EXPECT_TRUE(contains(warnings,
+                       "/materials/1: KHR_materials_transmission 1 mapped to a smooth "
+                       "dielectric of ior 1.33"));
   // No material: the specification's default (base 1, metallic 1, roughness 1).
   const Material& fallback = scene.materials[mesh_of(scene, 3).material];
   EXPECT_EQ(fallback.name, "scene/default");
@@ -105,8 +106,9 @@ TEST(ImportGltf, MaterialsMapToRoughDielectricAndTheDefault) {
   EXPECT_EQ(f.base.value, Color(1.0));
   EXPECT_EQ(f.metallic, 1.0);
   EXPECT_EQ(f.roughness, 1.0);
-  EXPECT_TRUE(contains(warnings, "/meshes/1/primitives/2: mode 1 (points or lines) is not a "
-                                 "surface; left out"));
+  EXPECT_TRUE(contains(warnings,
+                       "/meshes/1/primitives/2: mode 1 (points or lines) is not a "
+                       "surface; left out"));
 }
 
 TEST(ImportGltf, PunctualLights) {
@@ -115,7 +117,7 @@ TEST(ImportGltf, PunctualLights) {
   ASSERT_EQ(scene.lights.size(), 3u);
   const auto& point = std::get<PointLight>(scene.lights[0]);
   expect_near(point.position, Vec3(0, 4, 0), "point");
-  EXPECT_EQ(point.intensity, Color(8, 4, 2));  // colour x intensity (candela), passed through
+  EXPECT_EQ(point.intensity, Color(8, 4, 2));   // colour x intensity (candela), passed through
   EXPECT_EQ(point.attenuation, Vec3(0, 0, 1));  // inverse square, as the extension says
   const auto& spot = std::get<SpotLight>(scene.lights[1]);
   expect_near(spot.position, Vec3(1, 5, 0), "spot");
@@ -234,8 +236,9 @@ TEST(ImportGltf, BadFilesNameTheFileAndTheJsonPointer) {
   EXPECT_TRUE(contains(error_of(gltf_scene(kGltf + "not_json.gltf")),
                        prefix + "not_json.gltf: invalid glTF file: "));
   EXPECT_EQ(error_of(gltf_scene(kGltf + "overrun.gltf")),
-            prefix + "overrun.gltf: /meshes/0/primitives/0 indices (/accessors/1): 300 elements "
-                     "of 1 bytes from byte 0 overrun its bufferView of 3 bytes");
+            prefix +
+                "overrun.gltf: /meshes/0/primitives/0 indices (/accessors/1): 300 elements "
+                "of 1 bytes from byte 0 overrun its bufferView of 3 bytes");
   EXPECT_EQ(error_of(gltf_scene(kGltf + "bad_index.gltf")),
             prefix + "bad_index.gltf: /meshes/0/primitives/0: index 3 is outside the 3 vertices");
   const std::string error = error_of(gltf_scene(kGltf + "not_json.gltf"));

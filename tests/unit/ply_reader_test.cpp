@@ -32,7 +32,8 @@ TriangleMeshShape random_float_mesh(bool normals, bool uvs, int vertices, int tr
     if (normals) mesh.normals.emplace_back(value(rng), value(rng), value(rng));
     if (uvs) mesh.uvs.emplace_back(value(rng) * 1e-6f, value(rng));
   }
-  for (int t = 0; t < triangles; ++t) mesh.triangles.emplace_back(vertex(rng), vertex(rng), vertex(rng));
+  for (int t = 0; t < triangles; ++t)
+    mesh.triangles.emplace_back(vertex(rng), vertex(rng), vertex(rng));
   return mesh;
 }
 
@@ -147,17 +148,19 @@ std::string error_of_ply(const std::string& path) {
 
 TEST(ImportPly, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_EQ(error_of_ply(kPly + "truncated_binary.ply"),
-            kPly + "truncated_binary.ply: truncated PLY file: it ends inside face 5 (counting "
-                   "from 0) of the 6 that the header declares");
+            kPly +
+                "truncated_binary.ply: truncated PLY file: it ends inside face 5 (counting "
+                "from 0) of the 6 that the header declares");
   EXPECT_EQ(error_of_ply(kPly + "truncated_ascii.ply"),
-            kPly + "truncated_ascii.ply: truncated PLY file: it ends inside vertex 2 (counting "
-                   "from 0) of the 3 that the header declares");
+            kPly +
+                "truncated_ascii.ply: truncated PLY file: it ends inside vertex 2 (counting "
+                "from 0) of the 3 that the header declares");
   EXPECT_EQ(error_of_ply(kPly + "not_a_ply.ply"),
             kPly + "not_a_ply.ply: not a PLY file (it does not start with the line 'ply')");
   EXPECT_EQ(error_of_ply(kPly + "bad_index.ply"),
             kPly + "bad_index.ply: PLY face 0 names vertex 7, but the file has 3 vertices");
-  EXPECT_TRUE(contains(error_of_ply(kPly + "point_cloud.ply"),
-                       "point_cloud.ply: PLY file has no faces"));
+  EXPECT_TRUE(
+      contains(error_of_ply(kPly + "point_cloud.ply"), "point_cloud.ply: PLY file has no faces"));
   EXPECT_TRUE(contains(error_of_ply(kPly + "missing.ply"),
                        "missing.ply: cannot open PLY file: No such file or directory"));
   TempDir dir;
@@ -249,7 +252,8 @@ TEST(ImportPly, ZeroNormalsAreDroppedWithAWarning) {
   write_ply(path, mesh);
   Scene scene;
   const std::string warnings = warnings_of(ply_scene(path), &scene);
-  EXPECT_TRUE(contains(warnings, "some vertex normals are zero or missing; the mesh is flat-shaded"));
+  EXPECT_TRUE(
+      contains(warnings, "some vertex normals are zero or missing; the mesh is flat-shaded"));
   EXPECT_TRUE(mesh_of(scene, 1).normals.empty());
 }
 

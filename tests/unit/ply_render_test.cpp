@@ -50,8 +50,8 @@ J cube_scene(const J& cube) {
 
 TEST(ImportPlyRender, PlyCubeRendersBitIdenticalToTheSameMesh) {
   const Scene from_mesh = load(cube_scene(cube_mesh_shape()));
-  const Scene from_ply = load(cube_scene(
-      {{"type", "ply"}, {"file", kPly + "cube.ply"}, {"material", "red"}}));
+  const Scene from_ply =
+      load(cube_scene({{"type", "ply"}, {"file", kPly + "cube.ply"}, {"material", "red"}}));
   const auto& a = std::get<TriangleMeshShape>(from_mesh.shapes[2].geometry);
   const auto& b = std::get<TriangleMeshShape>(from_ply.shapes[2].geometry);
   ASSERT_EQ(a.positions, b.positions);

@@ -300,9 +300,9 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
                                : std::nullopt;
     if (type == "gltf") {  // several shapes, materials and lights (scene_json_meshfiles.h)
       const std::optional<int> material =
-          shape.has("material") ? std::optional(find_material(shape.child("material"), scene,
-                                                              file_material_count))
-                                : std::nullopt;
+          shape.has("material")
+              ? std::optional(find_material(shape.child("material"), scene, file_material_count))
+              : std::nullopt;
       read_gltf_shape(shape, transform, material, scene);
       continue;
     }

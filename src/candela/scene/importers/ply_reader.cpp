@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cerrno>
 #include <charconv>
+#include <chrono>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
@@ -142,9 +143,10 @@ uint64_t read_count(const char* p, int size, bool big_endian) {
 }
 
 std::string truncated(const PlyElement& e, uint64_t row) {
-  return fmt::format("truncated PLY file: it ends inside {} {} (counting from 0) of the {} that "
-                     "the header declares",
-                     e.name, row, e.count);
+  return fmt::format(
+      "truncated PLY file: it ends inside {} {} (counting from 0) of the {} that "
+      "the header declares",
+      e.name, row, e.count);
 }
 
 // Walks the body as the header describes it; throws when the file ends early.
@@ -244,7 +246,16 @@ bool triangulate_face(const aiFace& face, const std::vector<Vec3>& positions,
 }  // namespace
 
 PlyMesh read_ply(const std::string& path) {
+  PlyMesh out;
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point start = Clock::now();
+  const auto lap = [&start](double& seconds) {
+    const Clock::time_point now = Clock::now();
+    seconds = std::chrono::duration<double>(now - start).count();
+    start = now;
+  };
   const std::string bytes = read_bytes(path);
+  lap(out.times.read_file);
   const PlyHeader header = read_header(path, bytes);
   const PlyElement* vertex = nullptr;
   const PlyElement* face = nullptr;
@@ -262,6 +273,7 @@ PlyMesh read_ply(const std::string& path) {
     check_ascii_body(path, bytes, header);
   else
     check_binary_body(path, bytes, header);
+  lap(out.times.check_body);
 
   // No post-processing: assimp's PLY loader keeps the file's vertex and face order (measured on
   // assimp 5.2.5: every position comes back bit for bit; tests/unit/ply_reader_test.cpp).
@@ -272,8 +284,7 @@ PlyMesh read_ply(const std::string& path) {
     fail(path, fmt::format("assimp read {} meshes from the PLY file; expected one of {} vertices",
                            scene->mNumMeshes, vertex->count));
   const aiMesh& in = *scene->mMeshes[0];
-
-  PlyMesh out;
+  lap(out.times.assimp);
   TriangleMeshShape& mesh = out.mesh;
   mesh.positions.resize(in.mNumVertices);
   for (unsigned i = 0; i < in.mNumVertices; ++i)
@@ -301,6 +312,7 @@ PlyMesh read_ply(const std::string& path) {
   }
   if (mesh.triangles.empty())
     fail(path, fmt::format("PLY file has no faces with 3 or more vertices (of {})", in.mNumFaces));
+  lap(out.times.convert);
   return out;
 }
 

@@ -21,10 +21,19 @@
 
 namespace candela {
 
+// Wall-clock seconds of each step of read_ply (bench/ply_load_bench.cpp reports them).
+struct PlyTimes {
+  double read_file = 0.0;   // the file into memory
+  double check_body = 0.0;  // header and body size (candela)
+  double assimp = 0.0;      // assimp's ReadFileFromMemory: the library's own time
+  double convert = 0.0;     // aiMesh -> TriangleMeshShape, index checks, triangulation (candela)
+};
+
 struct PlyMesh {
   TriangleMeshShape mesh;  // material 0; normals and uvs per vertex when the file has them
   int dropped_faces = 0;   // faces with fewer than 3 vertices, or not triangulable
   int polygon_faces = 0;   // faces with more than 3 vertices (triangulated)
+  PlyTimes times;
 };
 
 // Throws InputError("<path>: <what>") when the file cannot be read, is not a PLY file, is

@@ -63,4 +63,11 @@ struct InfoOptions {
 void add_info_command(CLI::App& app, InfoOptions& options);
 int run_info(const InfoOptions& options);
 
+struct ConvertOptions {
+  std::string input;
+  std::string output;
+};
+void add_convert_command(CLI::App& app, ConvertOptions& options);
+int run_convert(const ConvertOptions& options);
+
 }  // namespace candela::cli

@@ -37,7 +37,7 @@ int run_info(const InfoOptions& o) {
   };
   const Bounds3 b = scene_bounds(scene);
   const CameraDesc& c = scene.camera;
-  std::printf("%s", fmt::format("scene      {}\n", scene.path).c_str());
+  std::printf("%s", fmt::format("scene      {} ({})\n", scene.path, scene.format).c_str());
   std::printf("%s",
               fmt::format("shapes     {} ({})\n", scene.shapes.size(), list(shape_types)).c_str());
   std::printf(
@@ -68,6 +68,13 @@ int run_info(const InfoOptions& o) {
                           scene.render.spp ? std::to_string(*scene.render.spp) : "default",
                           scene.render.seed)
                   .c_str());
+  if (!scene.import_notes.empty()) {
+    std::printf("%s",
+                fmt::format("imported   {} construct{} not mapped exactly:\n",
+                            scene.import_notes.size(), scene.import_notes.size() == 1 ? "" : "s")
+                    .c_str());
+    for (const std::string& note : scene.import_notes) std::printf("  %s\n", note.c_str());
+  }
   return 0;
 }
 

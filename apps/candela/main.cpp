@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   candela::cli::add_info_command(app, info);
   candela::cli::CompareOptions compare;
   candela::cli::add_compare_command(app, compare);
+  candela::cli::ConvertOptions convert;
+  candela::cli::add_convert_command(app, convert);
   candela::cli::ViewOptions view;
   candela::cli::add_view_command(app, view);
   bool names_only = false;
@@ -34,6 +36,7 @@ int main(int argc, char** argv) {
     if (app.got_subcommand("render")) return candela::cli::run_render(render);
     if (app.got_subcommand("info")) return candela::cli::run_info(info);
     if (app.got_subcommand("compare")) return candela::cli::run_compare(compare);
+    if (app.got_subcommand("convert")) return candela::cli::run_convert(convert);
     if (app.got_subcommand("view")) return candela::cli::run_view(view);
     if (app.got_subcommand("integrators")) {
       for (const auto& i : candela::integrator_registry())

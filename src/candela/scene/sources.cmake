@@ -2,6 +2,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/convert_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_lights.cpp

@@ -164,6 +164,14 @@ TEST(ImportPly, BadFilesGiveOneLineNamingTheFile) {
   EXPECT_TRUE(contains(error_of_ply(kPly + "missing.ply"),
                        "missing.ply: cannot open PLY file: No such file or directory"));
   TempDir dir;
+  // A count far beyond the file (whose byte size would overflow a product) is truncation too.
+  EXPECT_TRUE(contains(
+      error_of_ply(dir.write("big.ply",
+                             "ply\nformat binary_little_endian 1.0\nelement vertex "
+                             "2000000000000000000\nproperty double x\nproperty double y\n"
+                             "property double z\nelement face 1\nproperty list uchar int "
+                             "vertex_indices\nend_header\n0123456789")),
+      "truncated PLY file: it ends inside vertex 0 (counting from 0) of the 2000000000000000000"));
   EXPECT_EQ(error_of_ply(dir.write("h.ply", "ply\nformat ascii 1.0\nelement vertex three\n")),
             (dir.path() / "h.ply").string() +
                 ": PLY header line 3: expected element NAME COUNT, found 'element vertex three'");
@@ -255,6 +263,33 @@ TEST(ImportPly, ZeroNormalsAreDroppedWithAWarning) {
   EXPECT_TRUE(
       contains(warnings, "some vertex normals are zero or missing; the mesh is flat-shaded"));
   EXPECT_TRUE(mesh_of(scene, 1).normals.empty());
+}
+
+}  // namespace
+}  // namespace candela::test
+
+namespace candela::test {
+namespace {
+
+// `candela convert`'s contract: an importer's in-memory mesh (float values) and the PLY file
+// written from it give the same shape, value for value.
+TEST(ImportPly, InMemoryMeshAndItsWrittenFileGiveTheSameShape) {
+  TempDir dir;
+  TriangleMeshShape mesh = random_float_mesh(true, true, 60, 80);
+  const std::string path = (dir.path() / "converted.ply").string();
+  write_ply(path, mesh);
+  MeshTable meshes;
+  meshes[path] = mesh;
+  const J document = ply_scene(path, R"({"rotate": [1, 2, 3, 40], "translate": [0.5, 0, 0]})");
+  const Scene from_memory = load_scene_document(document, "/nowhere/scene.json", &meshes);
+  const Scene from_disk = load_scene_document(document, "/nowhere/scene.json", nullptr);
+  const TriangleMeshShape& a = mesh_of(from_memory, 1);
+  const TriangleMeshShape& b = mesh_of(from_disk, 1);
+  EXPECT_EQ(a.positions, b.positions);
+  EXPECT_EQ(a.normals, b.normals);
+  EXPECT_EQ(a.uvs, b.uvs);
+  EXPECT_EQ(a.triangles, b.triangles);
+  EXPECT_GT(a.triangles.size(), 70u);  // the random mesh's few zero-area triangles are dropped
 }
 
 }  // namespace

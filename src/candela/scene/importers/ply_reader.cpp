@@ -160,10 +160,11 @@ void check_binary_body(const std::string& path, std::string_view bytes, const Pl
       fixed = fixed && p.count_size == 0;
       row_size += static_cast<uint64_t>(p.size);
     }
-    if (fixed) {  // the common vertex element: one multiplication
-      const uint64_t need = row_size * e.count;
-      if (need > bytes.size() - pos) fail(path, truncated(e, (bytes.size() - pos) / row_size));
-      pos += need;
+    if (fixed) {  // the common vertex element: one division (a product could overflow)
+      if (row_size == 0) continue;
+      const uint64_t rows_left = (bytes.size() - pos) / row_size;
+      if (e.count > rows_left) fail(path, truncated(e, rows_left));
+      pos += static_cast<std::size_t>(row_size * e.count);
       continue;
     }
     for (uint64_t row = 0; row < e.count; ++row) {

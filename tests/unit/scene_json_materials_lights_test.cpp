@@ -90,10 +90,15 @@ TEST(SceneJsonMaterials, Values) {
             "scene.json: /materials/m/emission/2: expected a number >= 0, found -1");
   EXPECT_EQ(error_of(with_material(R"({"type": "diffuse", "two_sided": "yes"})")),
             "scene.json: /materials/m/two_sided: expected true or false, found \"yes\"");
-  EXPECT_EQ(error_of(with_material(R"({"type": "diffuse", "albedo": [1, 1]})")),
-            "scene.json: /materials/m/albedo: expected an array of 3 numbers, found an array of 2");
-  EXPECT_EQ(error_of(with_material(R"({"type": "diffuse", "albedo": 0.5})")),
-            "scene.json: /materials/m/albedo: expected an array of 3 numbers, found 0.5");
+  EXPECT_EQ(
+      error_of(with_material(R"({"type": "diffuse", "albedo": [1, 1]})")),
+      "scene.json: /materials/m/albedo: expected a number >= 0 or an array of 3 numbers >= 0, "
+      "found an array of 2");
+  // One number is a grey (issue 14; tests/unit/native_colour_test.cpp).
+  EXPECT_EQ(std::get<DiffuseMaterial>(
+                load(with_material(R"({"type": "diffuse", "albedo": 0.5})")).materials[1].model)
+                .albedo.value,
+            Color(0.5));
   EXPECT_EQ(error_of(with_material(R"({"type": "dielectric", "fresnel": "schlik"})")),
             "scene.json: /materials/m/fresnel: unknown Fresnel mode 'schlik'; did you mean "
             "'schlick'? valid Fresnel modes: exact, schlick");

@@ -80,8 +80,10 @@ TEST(SceneJsonShapes, QuadErrors) {
   };
   EXPECT_EQ(error_of(quad("[[0,0,0], [1,0,0], [1,1,0]]")),
             "scene.json: /shapes/0/vertices: expected an array of 4 points, found an array of 3");
-  EXPECT_TRUE(contains(error_of(quad("[[0,0,0], [1,0,0], [1,1,0], [0,1,0.5]]")),
-                       "scene.json: /shapes/0/vertices: the polygon is not planar: vertex"));
+  // Not planar: triangulated with a warning (issue 14; tests/unit/native_polygon_test.cpp).
+  EXPECT_TRUE(contains(warnings_of(quad("[[0,0,0], [1,0,0], [1,1,0], [0,1,0.5]]")),
+                       "scene.json: /shapes/0: quad is not planar (max distance from its best-fit "
+                       "plane 0.118 = 7.86 % of its size); triangulated"));
   // A dart, reflex at vertex 3: the diagonal 0-2 lies outside it.
   EXPECT_TRUE(contains(error_of(quad("[[0,0,0], [2,1,0], [0,2,0], [0.5,1,0]]")),
                        "scene.json: /shapes/0/vertices: the quad is not convex or crosses itself"));

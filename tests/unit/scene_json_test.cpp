@@ -334,8 +334,8 @@ TEST(SceneJson, Ambient) {
   EXPECT_EQ(load(with("/ambient", "[0.1, 0.2, 0.3]")).ambient, Color(0.1, 0.2, 0.3));
   EXPECT_EQ(error_of(with("/ambient", "[-1, 0, 0]")),
             "scene.json: /ambient/0: expected a number >= 0, found -1");
-  EXPECT_EQ(error_of(with("/ambient", "0.5")),
-            "scene.json: /ambient: expected an array of 3 numbers, found 0.5");
+  // One number is a grey (issue 14; tests/unit/native_colour_test.cpp).
+  EXPECT_EQ(load(with("/ambient", "0.5")).ambient, Color(0.5));
 }
 
 // --- the conformance scene ---------------------------------------------------------------------

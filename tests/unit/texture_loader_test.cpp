@@ -130,8 +130,8 @@ TEST(SceneJsonTextures, BadTextureObjects) {
             "scene.json: /materials/white/albedo: missing required key 'even'");
   EXPECT_EQ(error_of(with_albedo(R"({"type": "checker", "even": {"type": "checker"},
                                      "odd": [0, 0, 0]})")),
-            "scene.json: /materials/white/albedo/even: expected an array of 3 numbers, found "
-            "{\"type\":\"checker\"}");
+            "scene.json: /materials/white/albedo/even: expected a number >= 0 or an array of 3 "
+            "numbers >= 0, found {\"type\":\"checker\"}");
   EXPECT_EQ(error_of(with_albedo(R"({"type": "checker", "even": [1, -1, 1], "odd": [0, 0, 0]})")),
             "scene.json: /materials/white/albedo/even/1: expected a number >= 0, found -1");
   EXPECT_EQ(error_of(with_albedo(R"({"type": "checker", )" + colours + R"(, "scale": 0})")),
@@ -145,12 +145,14 @@ TEST(SceneJsonTextures, BadTextureObjects) {
             "scene.json: /materials/white/albedo/offset: expected an array of 2 numbers, found an "
             "array of 1");
   EXPECT_EQ(error_of(with_albedo(R"("textures/wood.png")")),
-            "scene.json: /materials/white/albedo: expected an array of 3 numbers [r, g, b] or a "
-            "texture such as {\"type\": \"image\", \"file\": ...}, found \"textures/wood.png\"");
+            "scene.json: /materials/white/albedo: expected a number >= 0 (grey), an array of 3 "
+            "numbers >= 0 [r, g, b] or a texture such as {\"type\": \"image\", \"file\": ...}, "
+            "found \"textures/wood.png\"");
   // Emission takes a colour only.
-  EXPECT_EQ(error_of(with("/materials/white/emission", R"({"type": "checker"})")),
-            "scene.json: /materials/white/emission: expected an array of 3 numbers, found "
-            "{\"type\":\"checker\"}");
+  EXPECT_EQ(
+      error_of(with("/materials/white/emission", R"({"type": "checker"})")),
+      "scene.json: /materials/white/emission: expected a number >= 0 or an array of 3 numbers "
+      ">= 0, found {\"type\":\"checker\"}");
 }
 
 TEST(SceneJsonTextures, BadImageFiles) {

@@ -95,10 +95,46 @@ size_t emit_sphere(const SphereShape& s, const Material& m, bool textured, int s
   return count;
 }
 
-size_t emit_mesh(const TriangleMeshShape& mesh, const Scene& scene, MaterialEmitter& material) {
+// Which lights stand for the emitter region of triangle `primitive` of `shape` (bit l for light
+// l): they do not light it (local_shading.cpp leaves out the same ones).
+unsigned own_lights(const std::vector<LocalLight>& lights, const EmitterRegions& regions, int shape,
+                    int primitive) {
+  unsigned mask = 0;
+  for (size_t l = 0; l < lights.size(); ++l)
+    if (regions.is_own(lights[l], shape, primitive)) mask |= 1u << l;
+  return mask;
+}
+
+// Switches off the lights of `mask` for the fixed-function pipeline and passes the mask to the
+// per-fragment program; `previous` is the mask in force (its lights are switched back on).
+// Outside glBegin/glEnd only (glEnable is not allowed inside, OpenGL 2.1 section 2.6.3).
+void set_own_lights(unsigned mask, unsigned previous, size_t light_count) {
+  for (size_t l = 0; l < light_count; ++l) {
+    const unsigned bit = 1u << l;
+    if ((mask & bit) == (previous & bit)) continue;
+    if (mask & bit)
+      glDisable(GL_LIGHT0 + static_cast<GLenum>(l));
+    else
+      glEnable(GL_LIGHT0 + static_cast<GLenum>(l));
+  }
+  glVertexAttrib1f(kAttrSkipLights, static_cast<float>(mask));
+}
+
+size_t emit_mesh(const TriangleMeshShape& mesh, const Scene& scene, MaterialEmitter& material,
+                 const std::vector<LocalLight>& lights, const EmitterRegions& regions, int shape) {
   int current = -1;
+  unsigned skip = 0;
+  set_own_lights(skip, skip, lights.size());
   glBegin(GL_TRIANGLES);
   for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    // A run of triangles ends where the set of lights that do not light them changes.
+    const unsigned own = own_lights(lights, regions, shape, static_cast<int>(t));
+    if (own != skip) {
+      glEnd();
+      set_own_lights(own, skip, lights.size());
+      skip = own;
+      glBegin(GL_TRIANGLES);
+    }
     const int mi = material_of_triangle(mesh, static_cast<int>(t));
     const Material& m = scene.materials[static_cast<size_t>(mi)];
     const bool textured = is_textured(m);
@@ -116,6 +152,7 @@ size_t emit_mesh(const TriangleMeshShape& mesh, const Scene& scene, MaterialEmit
     }
   }
   glEnd();
+  set_own_lights(0, skip, lights.size());
   return mesh.triangles.size();
 }
 
@@ -124,26 +161,23 @@ size_t emit_mesh(const TriangleMeshShape& mesh, const Scene& scene, MaterialEmit
 GlGeometry::GlGeometry(const Scene& scene, const std::vector<LocalLight>& lights, int stacks,
                        double max_shininess) {
   MaterialEmitter material(scene, max_shininess);
+  const EmitterRegions regions(scene);
   list_ = glGenLists(1);
   glNewList(list_, GL_COMPILE);
   for (size_t i = 0; i < scene.shapes.size(); ++i) {
-    // Lights standing for this shape's emission do not light it (local_shading.cpp does the same).
-    unsigned skip = 0;
-    for (size_t l = 0; l < lights.size(); ++l)
-      if (lights[l].emitter_shape == static_cast<int>(i)) {
-        skip |= 1u << l;
-        glDisable(GL_LIGHT0 + static_cast<GLenum>(l));
-      }
-    glVertexAttrib1f(kAttrSkipLights, static_cast<float>(skip));
     const Shape& shape = scene.shapes[i];
+    const int id = static_cast<int>(i);
     if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
+      // A sphere is one emitter region: its lights do not light it.
+      const unsigned skip = own_lights(lights, regions, id, 0);
+      set_own_lights(skip, 0, lights.size());
       const Material& m = scene.materials[static_cast<size_t>(s->material)];
       triangles_ += emit_sphere(*s, m, is_textured(m), stacks, material);
+      set_own_lights(0, skip, lights.size());
     } else {
-      triangles_ += emit_mesh(std::get<TriangleMeshShape>(shape.geometry), scene, material);
+      triangles_ += emit_mesh(std::get<TriangleMeshShape>(shape.geometry), scene, material, lights,
+                              regions, id);
     }
-    for (size_t l = 0; l < lights.size(); ++l)
-      if (skip & (1u << l)) glEnable(GL_LIGHT0 + static_cast<GLenum>(l));
   }
   glEndList();
 }

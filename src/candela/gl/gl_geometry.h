@@ -15,8 +15,9 @@ namespace candela {
 
 class GlGeometry {
  public:
-  // `lights`: light i is switched off while drawing the emissive shape it stands for
-  // (DESIGN.md section 3; the `local` integrator does the same). `max_shininess`: materials with
+  // `lights`: light i is switched off while drawing the faces of the emitter region it stands
+  // for (local_lights.h, EmitterRegions; the `local` integrator does the same), and lights the
+  // other faces of that shape. `max_shininess`: materials with
   // a larger OpenGL exponent are drawn with this one (fixed-function OpenGL accepts [0, 128]).
   GlGeometry(const Scene& scene, const std::vector<LocalLight>& lights, int stacks,
              double max_shininess);

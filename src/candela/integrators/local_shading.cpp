@@ -25,7 +25,8 @@ LocalShader::LocalShader(const Scene& scene, const Accel& accel, const Camera& c
       camera_(camera),
       settings_(settings),
       area_samples_(area_samples),
-      environment_(scene) {
+      environment_(scene),
+      regions_(scene) {
   lights_ = make_local_lights(scene);
   if (area_samples_ > 1) {
     std::erase_if(lights_, [](const LocalLight& l) { return l.emitter_shape >= 0; });
@@ -105,25 +106,29 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
                             : !(is_black(k.ambient) && is_black(k.diffuse) && is_black(k.specular));
   if (!responds) return c;
   for (size_t i = 0; i < lights_.size(); ++i) {
-    // The point standing for an emissive shape does not light that shape itself (a convex or
-    // flat emitter cannot; DESIGN.md section 3).
-    if (lights_[i].emitter_shape == hit.shape) continue;
+    // The point standing for an emitter does not light the emitter itself (a convex or flat
+    // emitter cannot; DESIGN.md section 3), but it lights the other faces of its shape.
+    if (regions_.is_own(lights_[i], hit.shape, hit.primitive)) continue;
     c += light_term(material, k, lights_[i], hit, n, n_toward_eye, wo, v, static_cast<int>(i),
                     rays_traced, shadow_log, terms);
   }
   for (size_t e = 0; e < emitters_.size(); ++e) {
     const Emitter& emitter = emitters_[e];
-    if (emitter.shape == hit.shape) continue;
+    const int hit_region =
+        emitter.shape == hit.shape ? regions_.region(hit.shape, hit.primitive) : -1;
     const uint32_t n_samples = static_cast<uint32_t>(area_samples_);
     const auto emitter_pattern = static_cast<uint32_t>(pattern * 0x9e3779b9u + e * 0x85ebca6bu);
     for (uint32_t s = 0; s < n_samples; ++s) {
       const EmitterSample y = sample_emitter(emitter, cmj_sample(s, n_samples, emitter_pattern));
+      // A sample on the hit's own emitter region does not light it (as for the lights above).
+      if (hit_region >= 0 && regions_.region(emitter.shape, y.primitive) == hit_region) continue;
       // A point light at y of intensity L_e (A/N) cos(theta_y): a spot with cutoff 90 and
       // exponent 1 along the emitter's normal on the side facing the shading point.
       const bool facing = glm::dot(hit.p - y.p, y.n) > 0.0;
       if (!facing && !emitter.two_sided) continue;
-      const LocalLight l = spot_emitter(
-          y.p, facing ? y.n : -y.n, emitter.radiance * (emitter.area / n_samples), emitter.shape);
+      const LocalLight l =
+          spot_emitter(y.p, facing ? y.n : -y.n, emitter.radiance * (emitter.area / n_samples),
+                       emitter.shape, regions_.region(emitter.shape, y.primitive));
       c += light_term(material, k, l, hit, n, n_toward_eye, wo, v, -1 - static_cast<int>(e),
                       rays_traced, shadow_log, terms);
     }

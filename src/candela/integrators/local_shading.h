@@ -5,7 +5,9 @@
 // Emissive shapes: with area_samples <= 1 each is the point-like light of local_lights.h; with
 // N > 1 it is N stratified points on its surface, each a light of intensity
 // L_e (A / N) cos(theta_y) (distributed ray tracing: soft shadows; the N-point estimate of the
-// area integral of the emitter's Lambertian intensity).
+// area integral of the emitter's Lambertian intensity). Either lights every face but those of its
+// own emitter region (local_lights.h, EmitterRegions): the walls of an OBJ whose light is in the
+// same mesh are lit.
 #pragma once
 
 #include <cstdint>
@@ -84,6 +86,7 @@ class LocalShader {
   std::vector<LocalLight> lights_;  // with area sampling: only the non-emitter lights
   std::vector<Emitter> emitters_;
   Environment environment_;
+  EmitterRegions regions_;  // the faces each emitter's light leaves out
 };
 
 }  // namespace candela

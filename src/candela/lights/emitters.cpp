@@ -42,6 +42,7 @@ std::vector<Emitter> make_emitters(const Scene& scene) {
       e.radiance = m.emission;
       e.two_sided = m.two_sided;
       e.triangles.push_back(v);
+      e.triangle_ids.push_back(static_cast<int>(t));
       e.area += area;
       areas[mat].push_back(area);
     }
@@ -56,11 +57,12 @@ std::vector<Emitter> make_emitters(const Scene& scene) {
 EmitterSample sample_emitter(const Emitter& e, const Vec2& u) {
   if (e.is_sphere) {
     const Vec3 n = sample_uniform_sphere(u);
-    return EmitterSample{e.center + e.radius * n, n};
+    return EmitterSample{e.center + e.radius * n, n, 0};
   }
   EmitterSample s;
   const size_t k = sample_triangle_set(e.triangles, e.by_area, u, &s.p);
   s.n = glm::normalize(triangle_cross(e.triangles[k]));
+  s.primitive = e.triangle_ids[k];
   return s;
 }
 

@@ -23,12 +23,14 @@ struct Emitter {
   Vec3 center{0.0};  // sphere
   double radius = 0.0;
   std::vector<std::array<Vec3, 3>> triangles;  // mesh: the triangles of one emissive material
+  std::vector<int> triangle_ids;               // mesh: each one's index in the shape's mesh
   Distribution1D by_area;                      // mesh: picks a triangle in proportion to its area
 };
 
 struct EmitterSample {
-  Vec3 p;  // point on the emitter
-  Vec3 n;  // unit front normal there
+  Vec3 p;             // point on the emitter
+  Vec3 n;             // unit front normal there
+  int primitive = 0;  // the shape's triangle it lies on (a Hit's primitive: 0 for a sphere)
 };
 
 std::vector<Emitter> make_emitters(const Scene& scene);

@@ -1,5 +1,5 @@
-// The lights that local illumination (the `local` and `whitted` integrators) sees: every point,
-// spot and directional light of the scene, plus one or more point-like lights per emissive
+// The lights that local illumination (the `local`, `whitted` and `gl` integrators) sees: every
+// point, spot and directional light of the scene, plus one or more point-like lights per emissive
 // shape (DESIGN.md section 3): a flat emitter of radiance L_e and area A becomes a spot light at
 // its centroid with I(theta) = L_e A cos(theta) on its front side, i.e. cutoff 90 and spot
 // exponent 1 (two spots back to back when the material is two-sided).
@@ -23,7 +23,8 @@ struct LocalLight {
   double cutoff_deg = 180.0;
   double cos_cutoff = -1.0;
   double exponent = 0.0;
-  int emitter_shape = -1;  // the emissive shape this light stands for, else -1
+  int emitter_shape = -1;   // the emissive shape this light stands for, else -1
+  int emitter_region = -1;  // which of that shape's emitter regions (EmitterRegions), else -1
 };
 
 std::vector<LocalLight> make_local_lights(const Scene& scene);
@@ -45,6 +46,29 @@ LightGeometry light_geometry(const LocalLight& light, const Vec3& p);
 
 // A flat Lambertian emitter of intensity I_0 = L_e A along `axis` seen as a point:
 // I(theta) = I_0 cos(theta), i.e. a spot light with cutoff 90 and exponent 1.
-LocalLight spot_emitter(const Vec3& position, const Vec3& axis, const Color& intensity, int shape);
+LocalLight spot_emitter(const Vec3& position, const Vec3& axis, const Color& intensity, int shape,
+                        int region);
+
+// The emitter regions of the scene's shapes: the faces that a light standing for an emitter does
+// not light. A region is one flat emitter of make_local_lights (the emissive triangles of a mesh
+// that share a material and a plane; of one material for a curved emitter of more than 64
+// planes), or a whole emissive sphere. Only its own region is left out: the other faces of the
+// same mesh are lit by it (an OBJ Cornell box whose light is one object with the walls). Leaving
+// out the region costs nothing physical: a flat emitter cannot light its own plane (cos = 0 on
+// both sides) and a convex one cannot light itself.
+class EmitterRegions {
+ public:
+  explicit EmitterRegions(const Scene& scene);
+  // The region of triangle `primitive` of `shape` (0 for a sphere), -1 if it emits nothing.
+  int region(int shape, int primitive) const;
+  // True if `light` stands for the region that the hit (shape, primitive) lies in.
+  bool is_own(const LocalLight& light, int shape, int primitive) const {
+    return light.emitter_shape >= 0 && light.emitter_shape == shape &&
+           light.emitter_region == region(shape, primitive);
+  }
+
+ private:
+  std::vector<std::vector<int>> of_triangle_;  // per shape; empty if it has no emitter region
+};
 
 }  // namespace candela

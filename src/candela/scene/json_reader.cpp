@@ -354,6 +354,24 @@ Vec3 Node::vec3(const Range& range) const {
   return Vec3(v[0], v[1], v[2]);
 }
 
+std::string Node::colour_expected(const Range& range) {
+  return fmt::format("{} or {}", range.describe(), range.describe("an array of 3 numbers"));
+}
+
+Color Node::colour(const Range& range) const {
+  if (json().is_number()) {
+    const double v = json().get<double>();
+    if (!std::isfinite(v) || !range.contains(v)) fail_expected(colour_expected(range));
+    return Color(v);
+  }
+  if (!json().is_array() || json().size() != 3) {
+    if (json().is_array())
+      fail(fmt::format("expected {}, found an array of {}", colour_expected(range), json().size()));
+    fail_expected(colour_expected(range));
+  }
+  return vec3(range);
+}
+
 Vec2 Node::vec2(const Range& range) const {
   const std::vector<double> v = numbers(2, range);
   return Vec2(v[0], v[1]);
@@ -383,9 +401,9 @@ Vec3 Node::vec3_or(std::string_view key, const Vec3& fallback, const Range& rang
   return n ? n->vec3(range) : fallback;
 }
 
-Color Node::colour_or(std::string_view key, const Color& fallback) const {
+Color Node::colour_or(std::string_view key, const Color& fallback, const Range& range) const {
   const std::optional<Node> n = optional(key);
-  return n ? n->colour() : fallback;
+  return n ? n->colour(range) : fallback;
 }
 
 }  // namespace candela::scene_json

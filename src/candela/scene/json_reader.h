@@ -26,8 +26,8 @@ namespace candela::scene_json {
 using Json = nlohmann::ordered_json;
 
 struct FileContext {
-  std::string file;              // the scene path as the user gave it (used in messages)
-  std::filesystem::path folder;  // absolute folder of the scene file, for relative file names
+  std::string file;                   // the scene path as the user gave it (used in messages)
+  std::filesystem::path folder;       // absolute folder of the scene file, for relative file names
   const MeshTable* meshes = nullptr;  // an importer's in-memory meshes (ply shapes look here first)
 };
 
@@ -92,7 +92,12 @@ class Node {
   // An array of N numbers, each in `range`; errors name the element (/camera/position/1).
   Vec3 vec3(const Range& range = {}) const;
   Vec2 vec2(const Range& range = {}) const;
-  Color colour() const { return vec3(at_least(0.0)); }
+  // A colour: one number g (grey, [g, g, g], as pbrt-v4's and Mitsuba 3's spectrum parameters
+  // accept) or an array [r, g, b], each in `range` (default >= 0). Errors read "expected a number
+  // >= 0 or an array of 3 numbers >= 0, found ..."; a bad element is named (/albedo/1).
+  Color colour(const Range& range = at_least(0.0)) const;
+  // The text of colour()'s errors: "a number >= 0 or an array of 3 numbers >= 0".
+  static std::string colour_expected(const Range& range = at_least(0.0));
   // A string that must be one of `choices`: "unknown <noun> 'x'; did you mean ...".
   std::string choice(const std::vector<std::string>& choices, std::string_view noun) const;
 
@@ -100,7 +105,8 @@ class Node {
   double number_or(std::string_view key, double fallback, const Range& range = {}) const;
   bool boolean_or(std::string_view key, bool fallback) const;
   Vec3 vec3_or(std::string_view key, const Vec3& fallback, const Range& range = {}) const;
-  Color colour_or(std::string_view key, const Color& fallback) const;
+  Color colour_or(std::string_view key, const Color& fallback,
+                  const Range& range = at_least(0.0)) const;
 
   // --- reporting ------------------------------------------------------------------------------
   // "file: pointer: expected <expected>, found <compact JSON of this value>"

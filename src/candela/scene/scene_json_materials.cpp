@@ -35,8 +35,8 @@ ConductorMaterial read_conductor(const Node& node) {
     node.fail(fmt::format("missing required key '{}' (eta and k are given together, or neither)",
                           has_eta ? "k" : "eta"));
   if (has_eta) {
-    c.eta = node.child("eta").vec3(greater_than(0.0));
-    c.k = node.child("k").vec3(at_least(0.0));
+    c.eta = node.child("eta").colour(greater_than(0.0));
+    c.k = node.child("k").colour();
   } else {
     const Node preset = has_preset ? node.child("preset") : node;
     const std::string name = has_preset ? preset.string() : "copper";

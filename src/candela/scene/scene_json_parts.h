@@ -12,7 +12,7 @@ namespace candela::scene_json {
 // "materials": an object of name -> {type, ...}; appends to scene.materials in file order.
 void read_materials(const Node& node, Scene& scene);
 
-// A material colour `key` of `material`: [r, g, b] or a texture object (appended to
+// A material colour `key` of `material`: g (grey), [r, g, b] or a texture object (appended to
 // scene.textures; its image file read into scene.texture_images unless already there).
 // `fallback` if the key is absent.
 ColorParam colour_param_or(const Node& material, const char* key, const ColorParam& fallback,

@@ -148,8 +148,17 @@ TriangleMeshShape read_polygon(const Node& shape, bool quad) {
   if (!quad && points.size() < 3)
     vertices.fail(
         fmt::format("expected an array of at least 3 points, found an array of {}", points.size()));
-  const Triangulation t = quad ? triangulate_quad(points) : triangulate_polygon(points);
+  // Non-planar polygons are triangulated in their best-fit plane with one warning (measured data
+  // such as the Cornell box's walls, and the peers' files, are not exactly flat).
+  const TriangulateOptions options{.require_planar = false};
+  const Triangulation t =
+      quad ? triangulate_quad(points, options) : triangulate_polygon(points, options);
   if (!t.ok()) vertices.fail(t.error);
+  if (!t.planar(options.planar_tolerance))
+    shape.warn(fmt::format(
+        "{} is not planar (max distance from its best-fit plane {:.3g} = {:.3g} % of its size); "
+        "triangulated",
+        quad ? "quad" : "polygon", t.plane_distance, 100.0 * t.plane_distance / t.size));
   TriangleMeshShape mesh;
   mesh.positions = points;
   mesh.triangles = t.triangles;

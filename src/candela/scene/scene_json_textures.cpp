@@ -1,4 +1,4 @@
-// Material colours that may be textures (docs/SCENE_FORMAT.md, "Textures"): [r, g, b], or
+// Material colours that may be textures (docs/SCENE_FORMAT.md, "Textures"): g or [r, g, b], or
 // {"type": "checker", "even", "odd", "scale", "offset"} or {"type": "image", "file", "scale",
 // "offset"}. Image files are read once per scene, however many textures name them.
 #include <fmt/format.h>
@@ -82,8 +82,8 @@ ColorParam colour_param_or(const Node& material, const char* key, const ColorPar
   if (!node) return fallback;
   if (node->json().is_string())
     node->fail_expected(
-        "an array of 3 numbers [r, g, b] or a texture such as {\"type\": \"image\", \"file\": "
-        "...}");
+        "a number >= 0 (grey), an array of 3 numbers >= 0 [r, g, b] or a texture such as "
+        "{\"type\": \"image\", \"file\": ...}");
   if (!node->json().is_object()) return ColorParam(node->colour());
   scene.textures.push_back(read_texture(*node, scene));
   ColorParam c;

@@ -60,27 +60,33 @@ bool in_triangle(const SegmentTest& t, const Vec2& p, const Vec2& a, const Vec2&
          t.sign(orient(c, a, p)) >= 0;
 }
 
-// The checks shared by polygons and quads: vertex count, zero area, planarity.
-std::string check_plane(std::span<const Vec3> points, double planar_tolerance, bool require_planar,
-                        Vec3& unit_normal) {
+// The checks shared by polygons and quads: vertex count, zero area, planarity. Sets the unit
+// normal and the plane distance of `result`; returns the error, if any.
+std::string check_plane(std::span<const Vec3> points, const TriangulateOptions& options,
+                        Triangulation& result) {
   const std::size_t n = points.size();
   if (n < 3) return fmt::format("a polygon needs at least 3 vertices, found {}", n);
   const double diagonal = bbox_diagonal(points);
   const Vec3 normal = newell_normal(points);
   if (!(glm::length(normal) > kAreaEpsilon * diagonal * diagonal))
     return "the polygon has zero area (its vertices are collinear or coincide)";
-  unit_normal = glm::normalize(normal);
-  if (!require_planar) return "";
+  result.normal = glm::normalize(normal);
+  result.size = diagonal;
   Vec3 centroid(0.0);
   for (const Vec3& p : points) centroid += p / static_cast<double>(n);
+  std::size_t farthest = 0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double distance = std::abs(glm::dot(points[i] - centroid, unit_normal));
-    if (distance > planar_tolerance * diagonal)
-      return fmt::format(
-          "the polygon is not planar: vertex {} is {:.3g} from its best-fit plane (tolerance "
-          "{:.3g})",
-          i, distance, planar_tolerance * diagonal);
+    const double distance = std::abs(glm::dot(points[i] - centroid, result.normal));
+    if (distance > result.plane_distance) {
+      result.plane_distance = distance;
+      farthest = i;
+    }
   }
+  if (options.require_planar && !result.planar(options.planar_tolerance))
+    return fmt::format(
+        "the polygon is not planar: vertex {} is {:.3g} from its best-fit plane (tolerance "
+        "{:.3g})",
+        farthest, result.plane_distance, options.planar_tolerance * diagonal);
   return "";
 }
 
@@ -106,10 +112,16 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c) {
 
 Triangulation triangulate_polygon(std::span<const Vec3> points, const TriangulateOptions& options) {
   Triangulation result;
-  result.error =
-      check_plane(points, options.planar_tolerance, options.require_planar, result.normal);
+  result.error = check_plane(points, options, result);
   if (!result.ok()) return result;
   const int n = static_cast<int>(points.size());
+  // Failures below keep the plane's normal and distance for the message's context.
+  const auto failure = [&](std::string error) {
+    Triangulation f = result;
+    f.triangles.clear();
+    f.error = std::move(error);
+    return f;
+  };
 
   // Project onto the plane with a right-handed basis (s, t, normal): the polygon is then
   // counter-clockwise in 2D, as it is seen from its front in 3D.
@@ -128,20 +140,17 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n, k = (i + 2) % n;
     if (glm::length(p[j] - p[i]) <= 1e-12 * diagonal)
-      return {{}, result.normal, fmt::format("vertices {} and {} coincide", i, j)};
+      return failure(fmt::format("vertices {} and {} coincide", i, j));
     if (n > 3 && test.sign(orient(p[i], p[j], p[k])) == 0 && glm::dot(p[j] - p[i], p[k] - p[j]) < 0)
-      return {{},
-              result.normal,
-              fmt::format("the polygon is not simple: it folds back on itself at vertex {}", j)};
+      return failure(
+          fmt::format("the polygon is not simple: it folds back on itself at vertex {}", j));
   }
   for (int i = 0; i < n; ++i)
     for (int j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
       if (test.intersect(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n]))
-        return {{},
-                result.normal,
-                fmt::format("the polygon is not simple: edges {}-{} and {}-{} intersect", i,
-                            (i + 1) % n, j, (j + 1) % n)};
+        return failure(fmt::format("the polygon is not simple: edges {}-{} and {}-{} intersect", i,
+                                   (i + 1) % n, j, (j + 1) % n));
     }
 
   std::vector<int> prev(n), next(n);
@@ -176,8 +185,7 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
       clipped = true;
       break;
     }
-    if (!clipped)
-      return {{}, result.normal, "the polygon could not be triangulated (numerically degenerate)"};
+    if (!clipped) return failure("the polygon could not be triangulated (numerically degenerate)");
   }
   const int a = prev[current], c = next[current];
   if (test.sign(orient(p[a], p[current], p[c])) > 0) result.triangles.emplace_back(a, current, c);
@@ -188,30 +196,35 @@ Triangulation triangulate_polygon(std::span<const Vec3> points, const Triangulat
   for (const glm::ivec3& tri : result.triangles)
     triangles_area += orient(p[tri.x], p[tri.y], p[tri.z]) / 2.0;
   if (result.triangles.empty() || std::abs(triangles_area - polygon_area) > 1e-9 * polygon_area)
-    return {{}, result.normal, "the polygon could not be triangulated (numerically degenerate)"};
+    return failure("the polygon could not be triangulated (numerically degenerate)");
   return result;
 }
 
-Triangulation triangulate_quad(std::span<const Vec3> points, double planar_tolerance) {
+Triangulation triangulate_quad(std::span<const Vec3> points, const TriangulateOptions& options) {
   Triangulation result;
-  if (points.size() != 4)
-    return {{}, {}, fmt::format("a quad needs exactly 4 vertices, found {}", points.size())};
-  result.error = check_plane(points, planar_tolerance, true, result.normal);
+  if (points.size() != 4) {
+    result.error = fmt::format("a quad needs exactly 4 vertices, found {}", points.size());
+    return result;
+  }
+  result.error = check_plane(points, options, result);
   if (!result.ok()) return result;
   const glm::ivec3 halves[2] = {{0, 1, 2}, {0, 2, 3}};
   for (const glm::ivec3& h : halves) {
     const Vec3 &a = points[h.x], &b = points[h.y], &c = points[h.z];
-    if (is_degenerate_triangle(a, b, c))
-      return {{},
-              result.normal,
-              fmt::format("the quad's triangle ({}, {}, {}) has zero area; use a 'polygon' or "
-                          "a 'mesh' for a triangle",
-                          h.x, h.y, h.z)};
-    if (glm::dot(glm::cross(b - a, c - a), result.normal) <= 0.0)
-      return {{},
-              result.normal,
-              "the quad is not convex or crosses itself: its diagonal from vertex 0 to vertex 2 "
-              "lies outside it (reorder the vertices, or use a 'polygon')"};
+    if (is_degenerate_triangle(a, b, c)) {
+      result.error = fmt::format(
+          "the quad's triangle ({}, {}, {}) has zero area; use a 'polygon' or a 'mesh' for a "
+          "triangle",
+          h.x, h.y, h.z);
+      return result;
+    }
+    // For a non-planar quad too: a half facing away from the best-fit normal folds over.
+    if (glm::dot(glm::cross(b - a, c - a), result.normal) <= 0.0) {
+      result.error =
+          "the quad is not convex or crosses itself: its diagonal from vertex 0 to vertex 2 "
+          "lies outside it (reorder the vertices, or use a 'polygon')";
+      return result;
+    }
   }
   result.triangles = {halves[0], halves[1]};
   return result;

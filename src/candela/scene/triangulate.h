@@ -5,7 +5,9 @@
 //
 // Errors are values: a Triangulation with a non-empty `error` says what is wrong with the
 // polygon (too few vertices, zero area, not planar, not simple); the scene loader adds the file
-// and the JSON pointer.
+// and the JSON pointer. A non-planar polygon is an error only with require_planar; otherwise it
+// is triangulated in its best-fit plane and `plane_distance` says how far it is from flat (the
+// scene loader warns with it: measured data such as the Cornell box's walls are not quite flat).
 #pragma once
 
 #include <glm/vec3.hpp>
@@ -19,8 +21,10 @@
 namespace candela {
 
 struct TriangulateOptions {
-  // Planar polygons are required for `polygon` and `quad` shapes. OBJ faces are often slightly
-  // non-planar; with require_planar = false they are triangulated in their best-fit plane.
+  // With require_planar, a polygon farther than the tolerance from its best-fit plane is an
+  // error. Real files (OBJ faces, measured data) are often slightly non-planar; with
+  // require_planar = false they are triangulated in their best-fit plane (the scene loader does
+  // so for `polygon` and `quad` shapes, with a warning).
   bool require_planar = true;
   double planar_tolerance = 1e-6;  // distance from the plane, relative to the bounding-box diagonal
 };
@@ -29,7 +33,15 @@ struct Triangulation {
   std::vector<glm::ivec3> triangles;  // indices into the input points
   Vec3 normal{0.0};                   // unit normal of the front side
   std::string error;                  // empty on success
+  // The largest distance of a vertex from the best-fit plane (Newell's normal through the vertex
+  // centroid), and the size it is measured against: the bounding-box diagonal.
+  double plane_distance = 0.0;
+  double size = 0.0;
   bool ok() const { return error.empty(); }
+  // Within `planar_tolerance` (relative to `size`) of flat; false only without require_planar.
+  bool planar(double planar_tolerance = TriangulateOptions{}.planar_tolerance) const {
+    return plane_distance <= planar_tolerance * size;
+  }
 };
 
 // Newell's method (Tampieri, "Newell's Method for Computing the Plane Equation of a Polygon",
@@ -52,9 +64,12 @@ bool is_degenerate_triangle(const Vec3& a, const Vec3& b, const Vec3& c);
 Triangulation triangulate_polygon(std::span<const Vec3> points,
                                   const TriangulateOptions& options = {});
 
-// A quad as the two triangles (0, 1, 2) and (0, 2, 3) of DESIGN.md; it must be planar, have no
-// zero-area half, and the diagonal 0-2 must lie inside it (convex, or concave at vertex 0 or 2).
+// A quad as the two triangles (0, 1, 2) and (0, 2, 3) of DESIGN.md section 2; it must have no
+// zero-area half, and the diagonal 0-2 must lie inside it (convex, or concave at vertex 0 or 2):
+// both halves face along its best-fit normal. A non-planar quad (without require_planar) is split
+// along the same diagonal 0-2, so that one rule holds for every quad (it is also the fan that
+// Mitsuba 3 and tinyobjloader give a quad face); the other diagonal would give another surface.
 Triangulation triangulate_quad(std::span<const Vec3> points,
-                               double planar_tolerance = TriangulateOptions{}.planar_tolerance);
+                               const TriangulateOptions& options = {});
 
 }  // namespace candela

@@ -55,8 +55,9 @@ TEST(GlNativeEmitter, OneObjCornellBoxIsLitAndMatchesLocal) {
   // The floor in front of the panel's foot is lit (it was black when the panel's light skipped
   // its whole shape): k_d I cos(theta_l) cos(theta_i) / d^2 = 0.5 * 1 * ... > 0.1.
   EXPECT_GT(gl->pixel(32, 58).r, 0.1);
-  // Fixed function too (per vertex: only lit, not compared).
-  EXPECT_GT(render(cornell_scene("cornell_one.obj", false), "gl")->pixel(32, 58).r, 0.05);
+  // Fixed function too (per vertex, Gouraud: the floor's four corners, each 2.06 from the panel,
+  // get 0.5 * 0.728^2 / 4.25 = 0.062; only lit, not compared).
+  EXPECT_GT(render(cornell_scene("cornell_one.obj", false), "gl")->pixel(32, 58).r, 0.03);
 }
 
 TEST(GlNativeEmitter, OneObjEqualsTheSplitBox) {

@@ -92,12 +92,14 @@ EmissiveGroups group_emissive_triangles(const Scene& scene, const TriangleMeshSh
   out.curved = planes.size() > kMaxPlanes;
   std::map<Key, int> plane_index;
   std::map<int, int> material_index;
+  int next = 0;
   for (const auto& [key, g] : planes) {
-    plane_index[key] = static_cast<int>(plane_index.size());
+    plane_index[key] = next++;
     if (!out.curved) out.groups.push_back(g);
   }
+  next = 0;
   for (const auto& [mat, g] : totals) {
-    material_index[mat] = static_cast<int>(material_index.size());
+    material_index[mat] = next++;
     if (out.curved) out.groups.push_back(g);
   }
   for (size_t t = 0; t < key_of.size(); ++t)

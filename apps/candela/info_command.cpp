@@ -5,6 +5,7 @@
 
 #include "candela/geometry/accel.h"
 #include "candela/job/settings_check.h"
+#include "candela/scene/instances.h"
 #include "candela/scene/scene_json.h"
 #include "commands.h"
 
@@ -43,6 +44,18 @@ int run_info(const InfoOptions& o) {
   std::printf(
       "%s",
       fmt::format("triangles  {}\nspheres    {}\n", scene_triangle_count(scene), spheres).c_str());
+  if (!scene.objects.empty()) {  // instancing (docs/SCENE_FORMAT.md, "Objects and instances")
+    size_t stored = 0;
+    for (const SceneObject& object : scene.objects)
+      for (const Shape& s : object.shapes)
+        if (const auto* m = std::get_if<TriangleMeshShape>(&s.geometry))
+          stored += m->triangles.size();
+    std::printf("%s", fmt::format("instances  {} of {} objects ({} instanced triangles, {} stored "
+                                  "once in the objects)\n",
+                                  scene.instances.size(), scene.objects.size(),
+                                  instanced_triangle_count(scene), stored)
+                          .c_str());
+  }
   std::printf("%s", fmt::format("lights     {} ({}), emissive materials {}\n", scene.lights.size(),
                                 list(light_types), emissive)
                         .c_str());

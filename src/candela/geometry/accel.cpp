@@ -3,13 +3,16 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <vector>
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/geometry/intersect.h"
+#include "candela/scene/transform.h"
 
 namespace candela {
 
@@ -22,12 +25,25 @@ void embree_error(void*, RTCError code, const char* message) {
               fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : ""));
 }
 
+// One Scene::instances entry as the hit refinement needs it, precomputed: the transform in double
+// (with its normal matrix), whether it mirrors, and for spheres its similarity scale.
+struct InstanceXf {
+  Transform t;
+  bool mirror = false;        // det < 0: transform_mesh reverses the winding (transform.h)
+  bool rotates = false;       // the linear part is not s I: a sphere's uv turns with it
+  double sphere_scale = 0.0;  // similarity_scale (checked for objects holding spheres)
+  const SceneObject* object = nullptr;
+};
+
 // The intersect context handed to Embree, extended with the double-precision rays being traced
 // so that the sphere callback intersects the exact ray, not its float rounding (the Embree 3
-// manual allows appending data to RTCIntersectContext).
+// manual allows appending data to RTCIntersectContext), and with the instances, so that it can
+// place an instanced sphere in world space.
 struct ExactContext {
   RTCIntersectContext embree;
   const Ray* rays = nullptr;  // indexed by the Embree ray id (the lane; 0 for single rays)
+  const InstanceXf* instances = nullptr;  // by Embree instance id - first_instance
+  unsigned first_instance = 0;
 };
 
 // Embree user geometry for an analytic sphere: bounds and exact (double) intersection.
@@ -50,9 +66,18 @@ double sphere_lane_t(const SphereShape& s, const RTCIntersectContext* context, R
   const auto* exact = reinterpret_cast<const ExactContext*>(context);
   const double t_near = RTCRayN_tnear(ray, n, i), t_far = RTCRayN_tfar(ray, n, i);
   if (exact->rays) {
+    // Inside an instance Embree hands over the ray in object space, with the same parameter t
+    // (its direction is transformed, not renormalised), so the exact world ray meets the
+    // sphere placed in world space at the same t.
+    Vec3 center = s.center;
+    double radius = s.radius;
+    if (const unsigned inst = context->instID[0]; inst != RTC_INVALID_GEOMETRY_ID) {
+      const InstanceXf& x = exact->instances[inst - exact->first_instance];
+      center = x.t.point(center);
+      radius *= x.sphere_scale;
+    }
     const Ray& src = exact->rays[RTCRayN_id(ray, n, i)];
-    const auto t =
-        intersect_sphere(Ray{src.origin, src.direction, t_near, t_far}, s.center, s.radius);
+    const auto t = intersect_sphere(Ray{src.origin, src.direction, t_near, t_far}, center, radius);
     return t ? *t : -1.0;
   }
   const Vec3 o(RTCRayN_org_x(ray, n, i), RTCRayN_org_y(ray, n, i), RTCRayN_org_z(ray, n, i));
@@ -130,17 +155,100 @@ void set_lane(RTCRayHit16& rh, int i, const Ray& ray) {
 }
 
 // Fills a 16-wide packet from rays[0, count) and traces it; lanes >= count are inactive.
-void trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, bool exact = true) {
+void trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
+             bool exact = true) {
   alignas(64) int valid[16];
   for (int i = 0; i < 16; ++i) {
     valid[i] = i < count ? -1 : 0;
     if (i < count) set_lane(rh, i, rays[i]);
   }
-  ExactContext context;
-  rtcInitIntersectContext(&context.embree);
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.rays = exact ? rays : nullptr;
   rtcIntersect16(valid, scene, &context.embree, &rh);
+}
+
+// Adds `shape` to `scene` as geometry `id`: a user geometry for a sphere, a triangle mesh
+// otherwise. Returns the number of triangles stored.
+size_t add_shape(RTCDevice device, RTCScene scene, const Shape& shape, unsigned id) {
+  RTCGeometry geom;
+  size_t triangles = 0;
+  if (const auto* sphere = std::get_if<SphereShape>(&shape.geometry)) {
+    geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_USER);
+    rtcSetGeometryUserPrimitiveCount(geom, 1);
+    rtcSetGeometryUserData(geom, const_cast<SphereShape*>(sphere));
+    rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
+    rtcSetGeometryIntersectFunction(geom, sphere_intersect);
+    rtcSetGeometryOccludedFunction(geom, sphere_occluded);
+  } else {
+    const auto& mesh = std::get<TriangleMeshShape>(shape.geometry);
+    geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
+                                                           RTC_FORMAT_FLOAT3, 3 * sizeof(float),
+                                                           mesh.positions.size()));
+    for (size_t i = 0; i < mesh.positions.size(); ++i)
+      for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
+    auto* ib = static_cast<unsigned*>(
+        rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                3 * sizeof(unsigned), mesh.triangles.size()));
+    for (size_t i = 0; i < mesh.triangles.size(); ++i)
+      for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
+    rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
+    triangles = mesh.triangles.size();
+  }
+  rtcCommitGeometry(geom);
+  rtcAttachGeometryByID(scene, geom, id);
+  rtcReleaseGeometry(geom);
+  return triangles;
+}
+
+// The hit on triangle `prim` of `mesh`, placed by `x` (nullptr: world space already). The
+// instanced triangle is refined in world space: its vertices and vertex normals transformed in
+// double exactly as transform_mesh transforms a copy (winding reversed when mirroring), so that
+// a hit on an instance equals the hit on the copy written out as an ordinary shape.
+void refine_triangle(const Ray& ray, const TriangleMeshShape& mesh, unsigned prim,
+                     const InstanceXf* x, double t_embree, double u, double v, Hit& hit) {
+  glm::ivec3 tri = mesh.triangles[prim];
+  if (x && x->mirror) {
+    std::swap(tri.y, tri.z);
+    std::swap(u, v);
+  }
+  Vec3 v0 = mesh.positions[tri[0]], v1 = mesh.positions[tri[1]], v2 = mesh.positions[tri[2]];
+  if (x) {
+    v0 = x->t.point(v0);
+    v1 = x->t.point(v1);
+    v2 = x->t.point(v2);
+  }
+  // Moller-Trumbore in double on the primitive Embree found, without the edge rejections, so
+  // a hit Embree reports on an edge keeps its (clamped) barycentrics.
+  const Vec3 e1 = v1 - v0, e2 = v2 - v0;
+  double b1 = u, b2 = v, t = t_embree;
+  if (const auto exact = solve_triangle(ray, v0, v1, v2)) {
+    t = exact->t;
+    b1 = exact->b1;
+    b2 = exact->b2;
+  }
+  b1 = std::clamp(b1, 0.0, 1.0);
+  b2 = std::clamp(b2, 0.0, 1.0 - b1);
+  const double b0 = 1.0 - b1 - b2;
+  hit.t = t;
+  hit.p = ray.at(t);
+  hit.n_geo = glm::normalize(glm::cross(e1, e2));
+  if (!mesh.normals.empty()) {
+    Vec3 n0 = mesh.normals[tri[0]], n1 = mesh.normals[tri[1]], n2 = mesh.normals[tri[2]];
+    if (x) {
+      n0 = x->t.normal(n0);
+      n1 = x->t.normal(n1);
+      n2 = x->t.normal(n2);
+    }
+    const Vec3 ns = b0 * n0 + b1 * n1 + b2 * n2;
+    const double len = glm::length(ns);
+    hit.n_shading = len > 0.0 ? ns / len : hit.n_geo;
+  } else {
+    hit.n_shading = hit.n_geo;
+  }
+  hit.uv = mesh.uvs.empty() ? Vec2(b1, b2)
+                            : b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
+  hit.material = material_of_triangle(mesh, static_cast<int>(prim));
 }
 
 }  // namespace
@@ -148,31 +256,24 @@ void trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, bool e
 struct Accel::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
+  std::vector<RTCScene> object_scenes;  // by Scene::objects index; null if never instanced
+  std::vector<InstanceXf> instances;    // by Scene::instances index
+  unsigned first_instance = 0;          // Embree geometry id of instance 0 (= shape count)
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
+    for (RTCScene s : object_scenes)
+      if (s) rtcReleaseScene(s);
     if (device) rtcReleaseDevice(device);
   }
-};
-
-Bounds3 scene_bounds(const Scene& scene) {
-  Bounds3 b;
-  for (const Shape& shape : scene.shapes) {
-    if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
-      b.extend(s->center - Vec3(s->radius));
-      b.extend(s->center + Vec3(s->radius));
-    } else {
-      for (const Vec3& p : std::get<TriangleMeshShape>(shape.geometry).positions) b.extend(p);
-    }
+  ExactContext context(const Ray* rays) const {
+    ExactContext c;
+    rtcInitIntersectContext(&c.embree);
+    c.rays = rays;
+    c.instances = instances.data();
+    c.first_instance = first_instance;
+    return c;
   }
-  return b;
-}
-
-size_t scene_triangle_count(const Scene& scene) {
-  size_t n = 0;
-  for (const Shape& shape : scene.shapes)
-    if (const auto* m = std::get_if<TriangleMeshShape>(&shape.geometry)) n += m->triangles.size();
-  return n;
-}
+};
 
 Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
   impl_->device = rtcNewDevice(nullptr);
@@ -181,34 +282,46 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
 
-  for (size_t id = 0; id < scene.shapes.size(); ++id) {
-    const Shape& shape = scene.shapes[id];
-    RTCGeometry geom;
-    if (const auto* sphere = std::get_if<SphereShape>(&shape.geometry)) {
-      geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_USER);
-      rtcSetGeometryUserPrimitiveCount(geom, 1);
-      rtcSetGeometryUserData(geom, const_cast<SphereShape*>(sphere));
-      rtcSetGeometryBoundsFunction(geom, sphere_bounds, nullptr);
-      rtcSetGeometryIntersectFunction(geom, sphere_intersect);
-      rtcSetGeometryOccludedFunction(geom, sphere_occluded);
-    } else {
-      const auto& mesh = std::get<TriangleMeshShape>(shape.geometry);
-      geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_TRIANGLE);
-      auto* vb = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0,
-                                                             RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                             mesh.positions.size()));
-      for (size_t i = 0; i < mesh.positions.size(); ++i)
-        for (int k = 0; k < 3; ++k) vb[3 * i + k] = static_cast<float>(mesh.positions[i][k]);
-      auto* ib = static_cast<unsigned*>(
-          rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                  3 * sizeof(unsigned), mesh.triangles.size()));
-      for (size_t i = 0; i < mesh.triangles.size(); ++i)
-        for (int k = 0; k < 3; ++k) ib[3 * i + k] = static_cast<unsigned>(mesh.triangles[i][k]);
-      rtcSetGeometryBuildQuality(geom, RTC_BUILD_QUALITY_HIGH);
-      triangle_count_ += mesh.triangles.size();
+  for (size_t id = 0; id < scene.shapes.size(); ++id)
+    triangle_count_ +=
+        add_shape(impl_->device, impl_->scene, scene.shapes[id], static_cast<unsigned>(id));
+
+  // Instancing (Embree 3 manual, "RTC_GEOMETRY_TYPE_INSTANCE"): one Embree scene per instanced
+  // object, built once, each placement an instance geometry holding the object-to-world matrix.
+  impl_->first_instance = static_cast<unsigned>(scene.shapes.size());
+  impl_->object_scenes.assign(scene.objects.size(), nullptr);
+  impl_->instances.reserve(scene.instances.size());
+  for (size_t i = 0; i < scene.instances.size(); ++i) {
+    const ShapeInstance& instance = scene.instances[i];
+    const auto o = static_cast<size_t>(instance.object);
+    RTCScene& object_scene = impl_->object_scenes[o];
+    if (!object_scene) {
+      object_scene = rtcNewScene(impl_->device);
+      rtcSetSceneBuildQuality(object_scene, RTC_BUILD_QUALITY_HIGH);
+      const SceneObject& object = scene.objects[o];
+      for (size_t id = 0; id < object.shapes.size(); ++id)
+        triangle_count_ +=
+            add_shape(impl_->device, object_scene, object.shapes[id], static_cast<unsigned>(id));
+      rtcCommitScene(object_scene);
     }
+    InstanceXf x;
+    x.t = make_transform(instance.matrix);
+    x.mirror = x.t.swaps_handedness();
+    x.sphere_scale = similarity_scale(instance.matrix).value_or(0.0);
+    const Mat3 linear(instance.matrix);
+    x.rotates = linear != Mat3(linear[0][0]);
+    x.object = &scene.objects[o];
+    impl_->instances.push_back(x);
+
+    float xfm[12];  // RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR: the 4 columns of the top 3 rows
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 3; ++r) xfm[3 * c + r] = static_cast<float>(instance.matrix[c][r]);
+    RTCGeometry geom = rtcNewGeometry(impl_->device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(geom, object_scene);
+    rtcSetGeometryTimeStepCount(geom, 1);
+    rtcSetGeometryTransform(geom, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, xfm);
     rtcCommitGeometry(geom);
-    rtcAttachGeometryByID(impl_->scene, geom, static_cast<unsigned>(id));
+    rtcAttachGeometryByID(impl_->scene, geom, impl_->first_instance + static_cast<unsigned>(i));
     rtcReleaseGeometry(geom);
   }
   rtcCommitScene(impl_->scene);
@@ -217,76 +330,56 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
 
 Accel::~Accel() = default;
 
-Hit Accel::make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t_embree, double u,
-                    double v) const {
-  const Shape& shape = scene_.shapes[geom_id];
+Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
+                    double t_embree, double u, double v) const {
+  const InstanceXf* x = nullptr;
   Hit hit;
-  hit.shape = static_cast<int>(geom_id);
   hit.primitive = static_cast<int>(prim_id);
+  if (inst_id == RTC_INVALID_GEOMETRY_ID) {
+    hit.shape = static_cast<int>(geom_id);
+  } else {
+    hit.shape = kInstancedShape;
+    hit.instance = static_cast<int>(inst_id - impl_->first_instance);
+    hit.object_shape = static_cast<int>(geom_id);
+    x = &impl_->instances[static_cast<size_t>(hit.instance)];
+  }
+  const Shape& shape = x ? x->object->shapes[geom_id] : scene_.shapes[geom_id];
   if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
-    const auto t = intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity}, s->center,
-                                    s->radius);
+    // An instanced sphere is placed in world space as instanced_shape places its copy.
+    const Vec3 center = x ? x->t.point(s->center) : s->center;
+    const double radius = x ? s->radius * x->sphere_scale : s->radius;
+    const auto t =
+        intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity}, center, radius);
     hit.t = t ? *t : t_embree;
-    const Vec3 n = glm::normalize(ray.at(hit.t) - s->center);
-    hit.p = s->center + s->radius * n;
+    const Vec3 n = glm::normalize(ray.at(hit.t) - center);
+    hit.p = center + radius * n;
     hit.n_geo = hit.n_shading = n;
-    hit.uv = sphere_uv(n);
+    // Texture coordinates in object space (pbrt-v4 Sphere: (phi, theta) of the object-space
+    // point): the world normal turned back by the similarity's rotation, Q^T n = A^T n / s.
+    hit.uv = sphere_uv(x && x->rotates ? glm::normalize(glm::transpose(Mat3(x->t.matrix)) * n) : n);
     hit.material = s->material;
   } else {
-    const auto& mesh = std::get<TriangleMeshShape>(shape.geometry);
-    const glm::ivec3 tri = mesh.triangles[prim_id];
-    const Vec3& v0 = mesh.positions[tri[0]];
-    const Vec3& v1 = mesh.positions[tri[1]];
-    const Vec3& v2 = mesh.positions[tri[2]];
-    // Moller-Trumbore in double on the primitive Embree found, without the edge rejections, so
-    // a hit Embree reports on an edge keeps its (clamped) barycentrics.
-    const Vec3 e1 = v1 - v0, e2 = v2 - v0;
-    double b1 = u, b2 = v, t = t_embree;
-    if (const auto exact = solve_triangle(ray, v0, v1, v2)) {
-      t = exact->t;
-      b1 = exact->b1;
-      b2 = exact->b2;
-    }
-    b1 = std::clamp(b1, 0.0, 1.0);
-    b2 = std::clamp(b2, 0.0, 1.0 - b1);
-    const double b0 = 1.0 - b1 - b2;
-    hit.t = t;
-    hit.p = ray.at(t);
-    hit.n_geo = glm::normalize(glm::cross(e1, e2));
-    if (!mesh.normals.empty()) {
-      const Vec3 ns =
-          b0 * mesh.normals[tri[0]] + b1 * mesh.normals[tri[1]] + b2 * mesh.normals[tri[2]];
-      const double len = glm::length(ns);
-      hit.n_shading = len > 0.0 ? ns / len : hit.n_geo;
-    } else {
-      hit.n_shading = hit.n_geo;
-    }
-    hit.uv = mesh.uvs.empty()
-                 ? Vec2(b1, b2)
-                 : b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
-    hit.material = material_of_triangle(mesh, static_cast<int>(prim_id));
+    refine_triangle(ray, std::get<TriangleMeshShape>(shape.geometry), prim_id, x, t_embree, u, v,
+                    hit);
   }
   hit.front_face = glm::dot(hit.n_geo, ray.direction) < 0.0;
   return hit;
 }
 
 std::optional<Hit> Accel::intersect(const Ray& ray) const {
-  ExactContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.rays = &ray;
+  ExactContext context = impl_->context(&ray);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->scene, &context.embree, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  return make_hit(ray, rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u, rh.hit.v);
+  return make_hit(ray, rh.hit.instID[0], rh.hit.geomID, rh.hit.primID, rh.ray.tfar, rh.hit.u,
+                  rh.hit.v);
 }
 
 bool Accel::occluded(const Ray& ray) const {
-  ExactContext context;
-  rtcInitIntersectContext(&context.embree);
-  context.rays = &ray;
+  ExactContext context = impl_->context(&ray);
   RTCRay r;
   set_ray(r, ray);
   rtcOccluded1(impl_->scene, &context.embree, &r);
@@ -299,21 +392,20 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
   RTCRayHit16 rh;
   for (size_t base = 0; base < rays.size(); base += 16) {
     const int count = static_cast<int>(std::min<size_t>(16, rays.size() - base));
-    trace16(impl_->scene, rays.data() + base, count, rh);
+    trace16(impl_->scene, rays.data() + base, count, rh, impl_->context(nullptr));
     for (int i = 0; i < count; ++i) {
       if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
         hits[base + i].reset();
       } else {
-        hits[base + i] = make_hit(rays[base + i], rh.hit.geomID[i], rh.hit.primID[i],
-                                  rh.ray.tfar[i], rh.hit.u[i], rh.hit.v[i]);
+        hits[base + i] = make_hit(rays[base + i], rh.hit.instID[0][i], rh.hit.geomID[i],
+                                  rh.hit.primID[i], rh.ray.tfar[i], rh.hit.u[i], rh.hit.v[i]);
       }
     }
   }
 }
 
 float Accel::raw_intersect(const Ray& ray) const {
-  ExactContext context;
-  rtcInitIntersectContext(&context.embree);
+  ExactContext context = impl_->context(nullptr);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
@@ -324,7 +416,7 @@ float Accel::raw_intersect(const Ray& ray) const {
 
 void Accel::raw_intersect16(const Ray* rays, float* t_out, int count) const {
   RTCRayHit16 rh;
-  trace16(impl_->scene, rays, count, rh, false);
+  trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false);
   for (int i = 0; i < count; ++i)
     t_out[i] = rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? kFloatInf : rh.ray.tfar[i];
 }

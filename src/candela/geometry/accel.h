@@ -2,6 +2,8 @@
 // are the only files that see it (DESIGN.md section 1). Triangles are Embree triangle meshes,
 // spheres are Embree user geometry intersected exactly (intersect.cpp). Every hit is refined in
 // double precision against its primitive, so hit points are exact to double rounding.
+// Scene::instances are Embree instances of one Embree scene per object (the triangles stored
+// once); their hits are refined against the primitive placed in world space.
 #pragma once
 
 #include <cstddef>
@@ -46,19 +48,26 @@ class Accel {
 
   const Scene& scene() const { return scene_; }
   const Bounds3& bounds() const { return bounds_; }
+  // Triangles stored in Embree: an instanced object's once, however often it is placed
+  // (scene_triangle_count counts the triangles the scene shows).
   size_t triangle_count() const { return triangle_count_; }
 
  private:
   struct Impl;
-  Hit make_hit(const Ray& ray, unsigned geom_id, unsigned prim_id, double t_embree, double u,
-               double v) const;
+  // inst_id: Embree's instance id of the hit (RTC_INVALID_GEOMETRY_ID for an ordinary shape).
+  Hit make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
+               double t_embree, double u, double v) const;
   const Scene& scene_;
   std::unique_ptr<Impl> impl_;
   Bounds3 bounds_;
   size_t triangle_count_ = 0;
 };
 
+// Bounds and triangle count of everything the scene shows, instances included.
 Bounds3 scene_bounds(const Scene& scene);
 size_t scene_triangle_count(const Scene& scene);
+
+// The shape a hit is on: Scene::shapes[hit.shape], or the instanced object's shape.
+const Shape& hit_shape(const Scene& scene, const Hit& hit);
 
 }  // namespace candela

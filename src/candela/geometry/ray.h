@@ -14,13 +14,20 @@ struct Ray {
   Vec3 at(double t) const { return origin + t * direction; }
 };
 
+// Hit::shape of a hit on an instance's geometry: no index into Scene::shapes, so that lookups by
+// shape (emitters, area lights; emissive objects are flattened into Scene::shapes when loaded)
+// find nothing; Hit::instance and Hit::object_shape say which shape was hit.
+inline constexpr int kInstancedShape = -2;
+
 struct Hit {
   double t = kInfinity;
   Vec3 p{0.0};             // hit point, recomputed in double precision from the exact primitive
   Vec3 n_geo{0.0};         // unit geometric normal of the FRONT side (CCW winding / sphere outside)
   Vec3 n_shading{0.0};     // unit shading normal (interpolated vertex normals), front side
   Vec2 uv{0.0};            // texture coordinates (docs/SCENE_FORMAT.md, "Texture coordinates")
-  int shape = -1;          // index into Scene::shapes
+  int shape = -1;          // index into Scene::shapes; kInstancedShape on instanced geometry
+  int instance = -1;       // index into Scene::instances for a hit on instanced geometry, else -1
+  int object_shape = -1;   // then: index into the instanced object's shapes
   int primitive = -1;      // triangle index within the mesh (0 for spheres)
   int material = -1;       // index into Scene::materials
   bool front_face = true;  // the ray arrived on the front side: dot(n_geo, direction) < 0

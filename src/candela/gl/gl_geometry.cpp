@@ -11,6 +11,7 @@
 #include "candela/gl/gl_api.h"
 #include "candela/gl/gl_program.h"
 #include "candela/materials/opengl_coefficients.h"
+#include "candela/scene/instances.h"
 
 namespace candela {
 
@@ -144,6 +145,23 @@ GlGeometry::GlGeometry(const Scene& scene, const std::vector<LocalLight>& lights
     }
     for (size_t l = 0; l < lights.size(); ++l)
       if (skip & (1u << l)) glEnable(GL_LIGHT0 + static_cast<GLenum>(l));
+  }
+  // Instances go into the display list as world-space copies (scene/instances.h), one at a time:
+  // fixed-function OpenGL would need GL_NORMALIZE and a flipped glFrontFace per mirroring
+  // instance to draw one list per object under a model matrix. No light stands for their
+  // emission (emissive objects were loaded as copies), so every light lights them.
+  glVertexAttrib1f(kAttrSkipLights, 0.0f);
+  for (const ShapeInstance& instance : scene.instances) {
+    const Transform t = make_transform(instance.matrix);
+    for (const Shape& object_shape : scene.objects[static_cast<size_t>(instance.object)].shapes) {
+      const Shape shape = instanced_shape(object_shape, t, instance.pointer);
+      if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
+        const Material& m = scene.materials[static_cast<size_t>(s->material)];
+        triangles_ += emit_sphere(*s, m, is_textured(m), stacks, material);
+      } else {
+        triangles_ += emit_mesh(std::get<TriangleMeshShape>(shape.geometry), scene, material);
+      }
+    }
   }
   glEndList();
 }

@@ -13,6 +13,7 @@
 #include "candela/radiosity/hierarchical.h"
 #include "candela/radiosity/ply_export.h"
 #include "candela/render/pixel_driver.h"
+#include "candela/scene/instances.h"
 
 namespace candela {
 
@@ -130,7 +131,15 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   MeshingOptions mo;
   mo.patch_area = num("patch_area");
   mo.patches = inum("patches");
-  mesh_ = std::make_unique<PatchMesh>(scene, mo);
+  // Patches need world-space geometry: instances are flattened into copies for them.
+  const Scene* world = &scene;
+  if (!scene.instances.empty()) {
+    flat_ = std::make_unique<Scene>(flatten_instances(scene));
+    world = flat_.get();
+    log_info("radiosity: {} instances flattened into {} world-space shapes for the patches",
+             scene.instances.size(), flat_->shapes.size() - scene.shapes.size());
+  }
+  mesh_ = std::make_unique<PatchMesh>(*world, mo);
   accel_ = std::make_unique<Accel>(mesh_->patch_scene());
   camera_ = std::make_unique<Camera>(scene.camera);
   const int n = mesh_->leaf_count();
@@ -141,7 +150,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
            stats_.elements, mesh_->surfaces().size(), mesh_->target_patch_area());
 
   t = std::chrono::steady_clock::now();
-  lights_ = std::make_unique<DirectLights>(scene);
+  lights_ = std::make_unique<DirectLights>(*world);
   emitters_ = std::make_unique<EmitterSampler>(*mesh_);
   const std::vector<Color> direct =
       leaf_direct_irradiance(*mesh_, *accel_, *lights_, inum("direct_samples"), seed, &stats_.rays);

@@ -73,6 +73,7 @@ class RadiosityIntegrator : public Integrator {
   void select_lpe_radiosity(std::span<const Color> emission, BounceTerms* terms, int shift,
                             double tolerance, int max_terms);
   const Scene* scene_ = nullptr;
+  std::unique_ptr<Scene> flat_;  // the scene with its instances flattened, if it has any
   std::unique_ptr<PatchMesh> mesh_;
   std::unique_ptr<Accel> accel_;
   std::unique_ptr<Camera> camera_;

@@ -133,8 +133,11 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->hit = true;
     node->point = hit->p;
     node->shape = hit->shape;
-    node->shape_label =
-        fmt::format("{} {}", scene_->shapes[hit->shape].type, scene_->shapes[hit->shape].pointer);
+    const Shape& shape = hit_shape(*scene_, *hit);  // an instanced shape: "instance /shapes/3 ..."
+    node->shape_label = fmt::format(
+        "{} {}", shape.type,
+        hit->instance < 0 ? shape.pointer
+                          : scene_->instances[hit->instance].pointer + " " + shape.pointer);
     node->material = material.name;
     node->front_face = hit->front_face;
     node->local = L;

@@ -230,6 +230,25 @@ struct Shape {
   std::variant<SphereShape, TriangleMeshShape> geometry;
 };
 
+// Instancing (docs/SCENE_FORMAT.md, "Objects and instances"; pbrt-v4 ObjectBegin/ObjectInstance,
+// Mitsuba 3 shapegroup/instance): an object is a named group of ordinary shapes, in the object's
+// own coordinates, that renders only through instances; each instance places it with an affine
+// matrix. geometry/accel.cpp traces them as Embree instances (the object's triangles stored
+// once); what needs world-space copies instead (radiosity patches, the OpenGL display list,
+// emissive objects) flattens them with scene/instances.h.
+struct SceneObject {
+  std::string name;
+  std::string pointer;        // /objects/NAME
+  std::vector<Shape> shapes;  // object coordinates; never an instance
+  bool emissive = false;      // has an emissive material: its instances are loaded as copies
+};
+
+struct ShapeInstance {
+  int object = 0;       // index into Scene::objects
+  Mat4 matrix{1.0};     // object -> world, column-major (glm), affine and invertible
+  std::string pointer;  // JSON pointer of the instance shape, e.g. /shapes/3
+};
+
 // ---------------------------------------------------------------------------------------------
 struct Scene {
   std::string path;  // the file it was loaded from
@@ -239,8 +258,10 @@ struct Scene {
   std::vector<Material> materials;
   std::vector<Light> lights;
   std::vector<Shape> shapes;
-  std::vector<Texture> textures;      // indexed by ColorParam::texture
-  std::vector<Image> texture_images;  // indexed by Texture::image; linear RGB
+  std::vector<SceneObject> objects;      // instanced groups of shapes (not rendered themselves)
+  std::vector<ShapeInstance> instances;  // placements of objects, besides `shapes`
+  std::vector<Texture> textures;         // indexed by ColorParam::texture
+  std::vector<Image> texture_images;     // indexed by Texture::image; linear RGB
   // Imported scenes (scene/importers/): the format read, and what could not be mapped exactly.
   std::string format = "candela";
   std::vector<std::string> import_notes;

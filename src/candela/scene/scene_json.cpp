@@ -177,7 +177,7 @@ Scene load_scene_document(const Json& document, const std::string& path,
   context.meshes = meshes;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
-  root.check_keys({"camera", "render", "ambient", "materials", "lights", "shapes"});
+  root.check_keys({"camera", "render", "ambient", "materials", "lights", "objects", "shapes"});
 
   Scene scene;
   scene.path = path;
@@ -188,9 +188,11 @@ Scene load_scene_document(const Json& document, const std::string& path,
     scene_json::read_materials(*materials, scene);
   const int file_material_count = static_cast<int>(scene.materials.size());
   if (const auto lights = root.optional("lights")) scene_json::read_lights(*lights, scene);
+  if (const auto objects = root.optional("objects"))
+    scene_json::read_objects(*objects, scene, file_material_count);
   if (const auto shapes = root.optional("shapes"))
     scene_json::read_shapes(*shapes, scene, file_material_count);
-  if (scene.shapes.empty())
+  if (scene.shapes.empty() && scene.instances.empty())
     throw InputError(fmt::format("{}: scene has no shapes (add some under \"shapes\")", path));
   return scene;
 }

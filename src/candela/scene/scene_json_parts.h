@@ -6,6 +6,7 @@
 
 #include "candela/scene/json_reader.h"
 #include "candela/scene/scene.h"
+#include "candela/scene/transform.h"
 
 namespace candela::scene_json {
 
@@ -28,6 +29,14 @@ void read_lights(const Node& node, Scene& scene);
 // "shapes": an array of {type, material, transform, ...}. Materials named in the file are
 // scene.materials[0, file_material_count); OBJ MTL materials are appended after them.
 void read_shapes(const Node& node, Scene& scene, int file_material_count);
+
+// A shape's "transform": {scale, rotate, translate} or {matrix} (scene_json_shapes.cpp).
+Transform read_shape_transform(const Node& node);
+
+// "objects": name -> array of shapes (scene_json_instances.cpp); before "shapes", which places
+// them with "instance" shapes (read_instance, called by read_shapes).
+void read_objects(const Node& node, Scene& scene, int file_material_count);
+void read_instance(const Node& shape, Scene& scene);
 
 // An absolute path for a file named in the scene, relative to the scene file's folder.
 std::string resolve_path(const FileContext& context, const std::string& name);

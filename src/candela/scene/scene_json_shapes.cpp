@@ -16,7 +16,8 @@ namespace candela::scene_json {
 
 namespace {
 
-const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh", "obj"};
+const std::vector<std::string> kShapeTypes = {"sphere", "quad",  "polygon",
+                                              "mesh",   "obj",   "instance"};
 
 std::vector<std::string> shape_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
@@ -284,6 +285,10 @@ std::string resolve_path(const FileContext& context, const std::string& name) {
   return (p.is_absolute() ? p : context.folder / p).lexically_normal().string();
 }
 
+Transform read_shape_transform(const Node& node) {
+  return read_transform(node);
+}
+
 void read_shapes(const Node& node, Scene& scene, int file_material_count) {
   const std::size_t count = node.expect_array("an array of shapes");
   for (std::size_t i = 0; i < count; ++i) {
@@ -292,6 +297,10 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
     if (!shape.has("type"))
       shape.fail(fmt::format("missing required key 'type'; valid types: {}", join(kShapeTypes)));
     const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
+    if (type == "instance") {  // scene_json_instances.cpp
+      read_instance(shape, scene);
+      continue;
+    }
     shape.check_keys(shape_keys(type));
     const std::optional<Transform> transform =
         shape.has("transform") ? std::optional(read_transform(shape.child("transform")))

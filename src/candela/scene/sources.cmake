@@ -10,6 +10,8 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/conductor_presets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangulate.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/instances.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_instances.cpp
   ${CMAKE_CURRENT_LIST_DIR}/importers/imported_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/importers/obj_importer.cpp
   # One file (or folder) per format; each helper adds its own lines below its heading.

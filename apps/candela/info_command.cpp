@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <map>
+#include <vector>
 
 #include "candela/geometry/accel.h"
 #include "candela/job/settings_check.h"
@@ -45,15 +46,21 @@ int run_info(const InfoOptions& o) {
       "%s",
       fmt::format("triangles  {}\nspheres    {}\n", scene_triangle_count(scene), spheres).c_str());
   if (!scene.objects.empty()) {  // instancing (docs/SCENE_FORMAT.md, "Objects and instances")
-    size_t stored = 0;
-    for (const SceneObject& object : scene.objects)
-      for (const Shape& s : object.shapes)
+    size_t stored = 0, instanced_spheres = 0;
+    std::vector<size_t> object_spheres(scene.objects.size(), 0);
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+      for (const Shape& s : scene.objects[i].shapes) {
         if (const auto* m = std::get_if<TriangleMeshShape>(&s.geometry))
           stored += m->triangles.size();
-    std::printf("%s", fmt::format("instances  {} of {} objects ({} instanced triangles, {} stored "
-                                  "once in the objects)\n",
+        else
+          ++object_spheres[i];
+      }
+    for (const ShapeInstance& instance : scene.instances)
+      instanced_spheres += object_spheres[static_cast<size_t>(instance.object)];
+    std::printf("%s", fmt::format("instances  {} of {} objects ({} triangles and {} spheres "
+                                  "instanced; {} triangles stored once in the objects)\n",
                                   scene.instances.size(), scene.objects.size(),
-                                  instanced_triangle_count(scene), stored)
+                                  instanced_triangle_count(scene), instanced_spheres, stored)
                           .c_str());
   }
   std::printf("%s", fmt::format("lights     {} ({}), emissive materials {}\n", scene.lights.size(),

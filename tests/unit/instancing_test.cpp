@@ -291,6 +291,15 @@ TEST(Instancing, RendersAsTheCopiesWhitted) {
 TEST(Instancing, RendersAsTheCopiesPath) {
   expect_same_render({"path", 4, {}}, 0.0);
 }
+TEST(Instancing, RendersAsTheCopiesPathLpe) {
+  Scene scene = load(scene_json(true));
+  Scene flat = load_flat();
+  scene.render.paths = flat.render.paths = "L D S* E";
+  const auto a = render(scene, "path", 2);
+  const auto b = render(flat, "path", 2);
+  EXPECT_EQ(diff(*a, *b).max_abs, 0.0);
+  EXPECT_GT(max_component(a->pixel(16, 20)), 0.0);
+}
 TEST(Instancing, RendersAsTheCopiesPhoton) {
   expect_same_render({"photon", 2, {"photon.count=20000", "photon.caustic_count=20000"}}, 0.0);
 }

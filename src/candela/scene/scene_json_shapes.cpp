@@ -16,8 +16,7 @@ namespace candela::scene_json {
 
 namespace {
 
-const std::vector<std::string> kShapeTypes = {"sphere", "quad",  "polygon",
-                                              "mesh",   "obj",   "instance"};
+const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh", "obj"};
 
 std::vector<std::string> shape_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
@@ -296,11 +295,11 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
     if (!shape.json().is_object()) shape.fail_expected("a shape: an object with a \"type\"");
     if (!shape.has("type"))
       shape.fail(fmt::format("missing required key 'type'; valid types: {}", join(kShapeTypes)));
-    const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
-    if (type == "instance") {  // scene_json_instances.cpp
+    if (shape.child("type").json() == "instance") {  // scene_json_instances.cpp
       read_instance(shape, scene);
       continue;
     }
+    const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
     shape.check_keys(shape_keys(type));
     const std::optional<Transform> transform =
         shape.has("transform") ? std::optional(read_transform(shape.child("transform")))

@@ -295,6 +295,10 @@ std::string resolve_path(const FileContext& context, const std::string& name) {
   return (p.is_absolute() ? p : context.folder / p).lexically_normal().string();
 }
 
+Transform read_shape_transform(const Node& node) {
+  return read_transform(node);
+}
+
 void read_shapes(const Node& node, Scene& scene, int file_material_count) {
   const std::size_t count = node.expect_array("an array of shapes");
   for (std::size_t i = 0; i < count; ++i) {
@@ -302,6 +306,10 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
     if (!shape.json().is_object()) shape.fail_expected("a shape: an object with a \"type\"");
     if (!shape.has("type"))
       shape.fail(fmt::format("missing required key 'type'; valid types: {}", join(kShapeTypes)));
+    if (shape.child("type").json() == "instance") {  // scene_json_instances.cpp
+      read_instance(shape, scene);
+      continue;
+    }
     const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
     shape.check_keys(shape_keys(type));
     const std::optional<Transform> transform =

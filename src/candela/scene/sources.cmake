@@ -19,5 +19,13 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba_importer.cpp
   # Tungsten
   ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten_importer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/complex_ior_table.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_bsdfs.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_camera.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_mesh.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_primitives.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_textures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/tungsten_transform.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten/wo3_reader.cpp
   # PLY / glTF / mesh files
 )

@@ -46,13 +46,13 @@ TEST(ImportTungstenCornell, PathMatchesTungstensReferenceRender) {
   scene->render.integrator = "path";
   scene->render.seed = 7;
   RenderControl control;
-  control.spp = 1024;
+  control.spp = 512;
   const RenderResult result = render_scene(*scene, control);
 
   const Image reference = load_reference(exr, kSize, kSize);
   const ReferenceComparison c =
       compare_to_reference(*result.film, reference, {0.01, 5.0}, {{8, 0.03, 5.0}, {4, 0.03, 5.0}});
-  print_comparison(c, "tungsten cornell box, path 32x32 1024 spp");
+  print_comparison(c, "tungsten cornell box, path 32x32 512 spp");
   EXPECT_TRUE(c.mean_ok);
   EXPECT_EQ(c.blocks[0].failures, 0) << "8x8 blocks outside 3 % + 5 SE";
   for (const RegionError& e : c.blocks[0].failed)

@@ -179,7 +179,10 @@ void convert_mesh(const Node& primitive, const Mat4& transform, Context& context
         count > 1 ? material_for_value(bsdf->at(static_cast<size_t>(i)), primitive.pointer(),
                                        emission, context)
                   : material_for(primitive, emission, context);
-    if (!material) continue;
+    if (!material) {
+      context.note(primitive.pointer(), "a 'forward' (index-matched, invisible) surface; skipped");
+      continue;
+    }
     context.out.meshes[key] = std::move(part);
     context.out.document["shapes"].push_back(
         Json{{"type", "ply"},

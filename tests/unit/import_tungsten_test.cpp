@@ -263,6 +263,35 @@ TEST(ImportTungsten, EveryPrimitiveSceneLoadsAndRenders) {
     EXPECT_EQ(note.find('\n'), std::string::npos) << note;
 }
 
+// Loading the in-memory mesh needs the `ply` shape (the meshfiles branch of issue 14); skipped
+// where this build does not have it yet.
+TEST(ImportTungsten, Wo3MeshLoadsThroughThePlyShape) {
+  tungsten::Wo3Mesh mesh;
+  mesh.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  mesh.normals = {Vec3(0, 0, 1), Vec3(0, 0, 1), Vec3(0, 0, 1)};
+  mesh.uvs = {Vec2(0, 0), Vec2(1, 0), Vec2(0, 1)};
+  mesh.triangles = {glm::ivec3(0, 1, 2)};
+  mesh.materials = {0};
+  tungsten::write_wo3((tungsten_temp_dir() / "tri.wo3").string(), mesh);
+  const ImportedScene s = import_tungsten_text(tungsten_scene(
+      R"([{"type": "mesh", "file": "tri.wo3", "smooth": true, "emission": 2,
+           "transform": {"position": [0, 0, 1], "scale": [2, 1, 1]}}])"));
+  Scene scene;
+  try {
+    scene = load_scene_document(s.document, "s.json", &s.meshes);
+  } catch (const InputError& e) {
+    if (std::string(e.what()).find("'ply'") != std::string::npos)
+      GTEST_SKIP() << "this build has no ply shape yet: " << e.what();
+    throw;
+  }
+  ASSERT_EQ(scene.shapes.size(), 1u);
+  const auto& tri = std::get<TriangleMeshShape>(scene.shapes[0].geometry);
+  ASSERT_EQ(tri.positions.size(), 3u);
+  EXPECT_EQ(tri.positions[1], Vec3(2, 0, 1));  // the transform applied on loading
+  EXPECT_EQ(tri.normals.size(), 3u);
+  EXPECT_EQ(scene.materials[static_cast<size_t>(tri.material)].emission, Color(2.0));
+}
+
 TEST(ImportTungsten, BadFilesGiveOneLineWithThePointer) {
   const std::string unknown_primitive = tungsten_error(tungsten_scene(R"([{"type": "quadd"}])"));
   EXPECT_NE(unknown_primitive.find("bad.json: /primitives/0/type: unknown primitive type 'quadd'; "

@@ -8,6 +8,7 @@
 #include "candela/image/image_io.h"
 #include "candela/lights/environment.h"
 #include "candela/scene/importers/tungsten/tungsten_camera.h"
+#include "candela/scene/importers/tungsten/tungsten_mesh.h"
 #include "candela/scene/importers/tungsten/tungsten_transform.h"
 #include "candela/scene/importers/tungsten/wo3_reader.h"
 #include "candela/scene/transform.h"
@@ -290,6 +291,34 @@ TEST(ImportTungsten, Wo3MeshLoadsThroughThePlyShape) {
   EXPECT_EQ(tri.positions[1], Vec3(2, 0, 1));  // the transform applied on loading
   EXPECT_EQ(tri.normals.size(), 3u);
   EXPECT_EQ(scene.materials[static_cast<size_t>(tri.material)].emission, Color(2.0));
+}
+
+TEST(ImportTungsten, RecomputedNormalsSplitAtCreases) {
+  // TriangleMesh::calcSmoothVertexNormals: faces within 27 degrees share (area-weighted) vertex
+  // normals; across a sharper crease a vertex is split and keeps its face's normal.
+  tungsten::Wo3Mesh fold;
+  fold.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)};
+  fold.normals.assign(4, Vec3(0.0));
+  fold.uvs.assign(4, Vec2(0.0));
+  fold.triangles = {glm::ivec3(0, 1, 2), glm::ivec3(0, 2, 3)};  // normals +z and +x: 90 degrees
+  fold.materials = {0, 0};
+  tungsten::recompute_smooth_normals(fold);
+  ASSERT_EQ(fold.positions.size(), 6u);  // vertices 0 and 2 split for the second face
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(fold.normals[fold.triangles[0][k]], Vec3(0, 0, 1));
+    EXPECT_EQ(fold.normals[fold.triangles[1][k]], Vec3(1, 0, 0));
+  }
+  tungsten::Wo3Mesh gentle = fold;
+  gentle.positions = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(-1, 0, 0.2)};
+  gentle.normals.assign(4, Vec3(0.0));
+  gentle.uvs.assign(4, Vec2(0.0));
+  gentle.triangles = {glm::ivec3(0, 1, 2), glm::ivec3(0, 2, 3)};  // 11 degrees apart
+  tungsten::recompute_smooth_normals(gentle);
+  ASSERT_EQ(gentle.positions.size(), 4u);
+  const Vec3 n1(0, 0, 1), n2 = glm::cross(gentle.positions[2], gentle.positions[3]);
+  const Vec3 shared = glm::normalize(n1 * 1.0 + n2);  // both faces' area-weighted normals
+  for (int i = 0; i < 3; ++i) EXPECT_NEAR(gentle.normals[0][i], shared[i], 1e-12);
+  EXPECT_NEAR(gentle.normals[1].z, 1.0, 1e-12);  // only on the first face
 }
 
 TEST(ImportTungsten, BadFilesGiveOneLineWithThePointer) {

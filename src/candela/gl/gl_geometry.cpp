@@ -193,7 +193,9 @@ GlGeometry::GlGeometry(const Scene& scene, const std::vector<LocalLight>& lights
         const Material& m = scene.materials[static_cast<size_t>(s->material)];
         triangles_ += emit_sphere(*s, m, is_textured(m), stacks, material);
       } else {
-        triangles_ += emit_mesh(std::get<TriangleMeshShape>(shape.geometry), scene, material);
+        // Shape -1: no emitter region, so every light lights it.
+        triangles_ += emit_mesh(std::get<TriangleMeshShape>(shape.geometry), scene, material, lights,
+                                regions, -1);
       }
     }
   }

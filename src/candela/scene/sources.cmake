@@ -15,6 +15,17 @@ list(APPEND CANDELA_SOURCES
   # One file (or folder) per format; each helper adds its own lines below its heading.
   # pbrt-v4
   ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt_importer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/camera.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/context.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/directives.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/lights.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/materials.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/params.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/shapes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/spectra.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/textures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/tokenizer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt/transforms.cpp
   # Mitsuba 3
   ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba_importer.cpp
   # Tungsten

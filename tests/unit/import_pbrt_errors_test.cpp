@@ -37,12 +37,13 @@ TEST(ImportPbrtErrors, UnknownDirectiveListsTheKnownOnes) {
 
 TEST(ImportPbrtErrors, MissingIncludeAndPlyFiles) {
   const std::string dir = std::string(CANDELA_SOURCE_DIR) + "/tests/data/import/pbrt/";
-  expect_error("bad_missing_include.pbrt",
-               ":3: Include: file 'not_there.pbrt' not found (resolved to " + dir +
-                   "not_there.pbrt)");
+  expect_error(
+      "bad_missing_include.pbrt",
+      ":3: Include: file 'not_there.pbrt' not found (resolved to " + dir + "not_there.pbrt)");
   expect_error("bad_missing_ply.pbrt",
                ":3: Shape \"plymesh\" \"filename\": file 'meshes/missing.ply' not found "
-               "(resolved to " + dir + "meshes/missing.ply)");
+               "(resolved to " +
+                   dir + "meshes/missing.ply)");
 }
 
 TEST(ImportPbrtErrors, UnsupportedConstructs) {
@@ -57,14 +58,14 @@ TEST(ImportPbrtErrors, UnsupportedConstructs) {
 }
 
 TEST(ImportPbrtErrors, UnknownNamedMaterialAndBadNumbers) {
-  const std::string a = test::write_pbrt("bad_named.pbrt",
+  const std::string a = test::write_pbrt(
+      "bad_named.pbrt",
       "Camera \"perspective\"\nWorldBegin\nMakeNamedMaterial \"white\" \"string type\" "
       "\"diffuse\"\nNamedMaterial \"whte\"\n");
   EXPECT_EQ(import_error(a), a + ":4: NamedMaterial: unknown material 'whte'; defined: white");
   const std::string b = test::write_pbrt("bad_number.pbrt", "Translate 1 x 3\n");
   EXPECT_EQ(import_error(b), b + ":1: Translate: expected a number, found 'x'");
-  const std::string c = test::write_pbrt("bad_material.pbrt",
-      "WorldBegin\nMaterial \"plastic\"\n");
+  const std::string c = test::write_pbrt("bad_material.pbrt", "WorldBegin\nMaterial \"plastic\"\n");
   EXPECT_EQ(import_error(c), c + ":2: Material \"plastic\": unsupported material type; "
                                  "supported: diffuse, coateddiffuse, conductor, coatedconductor, "
                                  "dielectric, thindielectric, diffusetransmission");

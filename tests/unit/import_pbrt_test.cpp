@@ -240,13 +240,22 @@ TEST(ImportPbrtLights, SpotExponentFitsTheSmoothstepFalloff) {
 
 TEST(ImportPbrtShapes, FrontSidesFollowNormalsAndReverseOrientation) {
   // A quad in z = 0 wound counter-clockwise seen from +z.
-  const std::string quad = R"("point3 P" [0 0 0 1 0 0 1 1 0 0 1 0] "integer indices" [0 1 2 0 2 3])";
-  const std::string path = write_pbrt("orientation.pbrt", "Scale -1 1 1\nCamera \"perspective\"\n"
-      "WorldBegin\n"
-      "Shape \"trianglemesh\" " + quad + "\n"
-      "AttributeBegin\nReverseOrientation\nShape \"trianglemesh\" " + quad + "\nAttributeEnd\n"
-      "Shape \"trianglemesh\" " + quad + " \"normal N\" [0 0 -1 0 0 -1 0 0 -1 0 0 -1]\n"
-      "Shape \"bilinearmesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n");
+  const std::string quad =
+      R"("point3 P" [0 0 0 1 0 0 1 1 0 0 1 0] "integer indices" [0 1 2 0 2 3])";
+  const std::string path =
+      write_pbrt("orientation.pbrt",
+                 "Scale -1 1 1\nCamera \"perspective\"\n"
+                 "WorldBegin\n"
+                 "Shape \"trianglemesh\" " +
+                     quad +
+                     "\n"
+                     "AttributeBegin\nReverseOrientation\nShape \"trianglemesh\" " +
+                     quad +
+                     "\nAttributeEnd\n"
+                     "Shape \"trianglemesh\" " +
+                     quad +
+                     " \"normal N\" [0 0 -1 0 0 -1 0 0 -1 0 0 -1]\n"
+                     "Shape \"bilinearmesh\" \"point3 P\" [0 0 0 1 0 0 0 1 0 1 1 0]\n");
   const ImportedScene s = import_pbrt(path);
   const auto front_z = [&](int shape) {
     const TriangleMeshShape& m = s.meshes.at(s.document["shapes"][shape]["file"]);

@@ -56,7 +56,9 @@ inline Scene load_imported(ImportedScene imported, const std::string& path) {
   return load_scene_document(imported.document, path, &imported.meshes);
 }
 
-inline Scene load_pbrt(const std::string& path) { return load_imported(import_pbrt(path), path); }
+inline Scene load_pbrt(const std::string& path) {
+  return load_imported(import_pbrt(path), path);
+}
 
 // The message of the InputError that importing `path` throws ("" if none).
 inline std::string import_error(const std::string& path) {

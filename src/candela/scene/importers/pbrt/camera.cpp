@@ -11,7 +11,9 @@ namespace candela::pbrt {
 
 namespace {
 
-std::string type_of(const std::string& tagged) { return tagged.substr(0, tagged.find('@')); }
+std::string type_of(const std::string& tagged) {
+  return tagged.substr(0, tagged.find('@'));
+}
 std::string where_of(const std::string& tagged, const std::string& fallback) {
   const size_t at = tagged.find('@');
   return at == std::string::npos ? fallback : tagged.substr(at + 1);
@@ -47,8 +49,10 @@ void write_camera(Context& ctx) {
   const Mat3 linear(world_from_camera);
   ctx.mirror = glm::determinant(linear) > 0.0;  // see context.h
   if (ctx.mirror)
-    log_info("{}: the world is written mirrored (x -> -x) so that candela's right-handed camera "
-             "sees pbrt's image (exact)", ctx.main_file);
+    log_info(
+        "{}: the world is written mirrored (x -> -x) so that candela's right-handed camera "
+        "sees pbrt's image (exact)",
+        ctx.main_file);
   if (!similarity_scale(world_from_camera, 1e-6))
     ctx.note(cam_where, "Camera transform",
              "has a non-uniform scale or shear; candela's camera keeps only its position and "
@@ -72,7 +76,7 @@ void write_camera(Context& ctx) {
     const double fov = params.get_float("fov", 90.0);
     if (!(fov > 0 && fov < 180))
       throw InputError(cam_where + ": Camera: expected \"float fov\" in (0, 180), found " +
-                       std::to_string(fov));
+                       num(fov));
     const double half = std::tan(fov * kPi / 360.0) * shorter_to_vertical;
     const double lens = params.get_float("lensradius", 0.0);
     focus = params.get_float("focaldistance", 1e6);

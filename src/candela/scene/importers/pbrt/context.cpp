@@ -1,5 +1,7 @@
 #include "candela/scene/importers/pbrt/context.h"
 
+#include <fmt/format.h>
+
 #include <filesystem>
 
 #include "candela/core/error.h"
@@ -28,14 +30,17 @@ Mat4 Context::to_candela(const Mat4& m) const {
 Vec3 Context::point_to_candela(const Vec3& p) const {
   return mirror ? Vec3(-p.x, p.y, p.z) : p;
 }
-Vec3 Context::vector_to_candela(const Vec3& v) const { return point_to_candela(v); }
+Vec3 Context::vector_to_candela(const Vec3& v) const {
+  return point_to_candela(v);
+}
 
 std::string Context::resolve(const std::string& name, const std::string& where,
                              const std::string& construct) const {
   namespace fs = std::filesystem;
   const fs::path p(name);
   if (p.is_absolute()) {
-    if (!fs::exists(p)) throw InputError(where + ": " + construct + ": file '" + name + "' not found");
+    if (!fs::exists(p))
+      throw InputError(where + ": " + construct + ": file '" + name + "' not found");
     return p.lexically_normal().string();
   }
   const fs::path main = (fs::path(main_dir) / p).lexically_normal();
@@ -69,6 +74,12 @@ Json matrix_json(const Mat4& m) {
   return {{"matrix", rows}};
 }
 
-Json vec3_json(const Vec3& v) { return {v.x, v.y, v.z}; }
+std::string num(double v) {
+  return fmt::format("{:.6g}", v);
+}
+
+Json vec3_json(const Vec3& v) {
+  return {v.x, v.y, v.z};
+}
 
 }  // namespace candela::pbrt

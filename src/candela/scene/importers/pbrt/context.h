@@ -54,8 +54,8 @@ struct CameraInfo {
 
 struct Context {
   ImportedScene* out = nullptr;
-  std::string main_file;   // absolute
-  std::string main_dir;    // pbrt-v4 resolves file names against it (ResolveFilename)
+  std::string main_file;  // absolute
+  std::string main_dir;   // pbrt-v4 resolves file names against it (ResolveFilename)
   TokenStream tokens;
   GraphicsState gs;
   std::vector<std::pair<char, GraphicsState>> stack;  // 'a' AttributeBegin, 't' TransformBegin
@@ -68,7 +68,7 @@ struct Context {
   std::optional<ParamList> film, sampler, integrator;
   std::string film_where, sampler_where, integrator_where;
   bool in_world = false;
-  bool mirror = false;  // world mirrored by F = diag(-1, 1, 1), see above
+  bool mirror = false;                // world mirrored by F = diag(-1, 1, 1), see above
   std::optional<std::string> object;  // inside ObjectBegin NAME
   std::string object_where;
   std::set<std::string> objects;
@@ -93,6 +93,9 @@ struct Context {
   // The current material's candela name (making pbrt-v4's default diffuse when needed).
   std::string current_material();
 };
+
+// A number for messages: up to 6 significant digits ("5.93187", "10", "0.5").
+std::string num(double v);
 
 // {"matrix": rows} of a 4x4 matrix, row-major as docs/SCENE_FORMAT.md section 7.2 says.
 Json matrix_json(const Mat4& m);

@@ -17,8 +17,9 @@ std::string directive_list();
 
 double number(Context& ctx, const std::string& directive) {
   std::optional<Token> t = ctx.tokens.next();
-  if (!t) throw InputError(ctx.tokens.where_end() + ": " + directive +
-                           ": expected a number, found the end of the file");
+  if (!t)
+    throw InputError(ctx.tokens.where_end() + ": " + directive +
+                     ": expected a number, found the end of the file");
   if (t->quoted || t->text == "[" || t->text == "]")
     throw InputError(ctx.tokens.where(*t) + ": " + directive + ": expected a number, found '" +
                      t->text + "'");
@@ -44,7 +45,8 @@ std::vector<double> numbers(Context& ctx, const std::string& directive, int n) {
     if (!close || close->quoted || close->text != "]")
       throw InputError((close ? ctx.tokens.where(*close) : ctx.tokens.where_end()) + ": " +
                        directive + ": unbalanced '[': expected ']' after " + std::to_string(n) +
-                       " numbers, found " + (close ? "'" + close->text + "'" : "the end of the file"));
+                       " numbers, found " +
+                       (close ? "'" + close->text + "'" : "the end of the file"));
   }
   return v;
 }
@@ -66,8 +68,9 @@ void require_world(Context& ctx, bool world, const std::string& directive,
 }
 
 void end_object_checks(Context& ctx, const std::string& where) {
-  if (ctx.object) throw InputError(where + ": ObjectBegin \"" + *ctx.object + "\" at " +
-                                   ctx.object_where + " is never ended (expected ObjectEnd)");
+  if (ctx.object)
+    throw InputError(where + ": ObjectBegin \"" + *ctx.object + "\" at " + ctx.object_where +
+                     " is never ended (expected ObjectEnd)");
 }
 
 void handle(Context& ctx, const Token& tok) {
@@ -106,7 +109,8 @@ void handle(Context& ctx, const Token& tok) {
     const std::optional<Mat4> m =
         look_at_matrix(Vec3(v[0], v[1], v[2]), Vec3(v[3], v[4], v[5]), Vec3(v[6], v[7], v[8]));
     if (!m)
-      throw InputError(where + ": LookAt: the up vector is parallel to the view direction "
+      throw InputError(where +
+                       ": LookAt: the up vector is parallel to the view direction "
                        "(or the eye equals the look-at point)");
     gs.ctm = gs.ctm * *m;
   } else if (d == "Transform" || d == "ConcatTransform") {
@@ -138,11 +142,13 @@ void handle(Context& ctx, const Token& tok) {
     require_world(ctx, false, d, where);
     const std::string type = quoted(ctx, d, "a type");
     ParamList p = params();
-    std::optional<ParamList>& slot =
-        d == "Film" ? ctx.film : d == "Sampler" ? ctx.sampler : ctx.integrator;
+    std::optional<ParamList>& slot = d == "Film"      ? ctx.film
+                                     : d == "Sampler" ? ctx.sampler
+                                                      : ctx.integrator;
     slot = std::move(p);
-    (d == "Film" ? ctx.film_where : d == "Sampler" ? ctx.sampler_where : ctx.integrator_where) =
-        type + "@" + where;
+    (d == "Film"      ? ctx.film_where
+     : d == "Sampler" ? ctx.sampler_where
+                      : ctx.integrator_where) = type + "@" + where;
   } else if (d == "WorldBegin") {
     require_world(ctx, false, d, where);
     ctx.in_world = true;
@@ -218,7 +224,8 @@ void handle(Context& ctx, const Token& tok) {
     require_world(ctx, true, d, where);
     const std::string name = quoted(ctx, d, "an object name");
     if (ctx.object)
-      throw InputError(where + ": ObjectInstance: not allowed inside ObjectBegin (nested instancing)");
+      throw InputError(where +
+                       ": ObjectInstance: not allowed inside ObjectBegin (nested instancing)");
     if (!ctx.objects.count(name))
       throw InputError(where + ": ObjectInstance: unknown object '" + name + "'");
     // World = ctm_instance * ctm_shape (pbrt-v4 scene.cpp ObjectInstance); mirrored:

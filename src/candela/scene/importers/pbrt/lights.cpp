@@ -15,7 +15,9 @@ namespace candela::pbrt {
 
 namespace {
 
-Json colour_json(const Color& c) { return {c.r, c.g, c.b}; }
+Json colour_json(const Color& c) {
+  return {c.r, c.g, c.b};
+}
 
 // The light's linear part in candela's world (directions transform by the ctm's 3x3).
 Vec3 light_vector(Context& ctx, const Vec3& v) {
@@ -63,7 +65,10 @@ double closest_spot_exponent(double cone_deg, double delta_deg) {
   const double g = (std::sqrt(5.0) - 1) / 2;
   for (int it = 0; it < 200; ++it) {
     const double a = hi - g * (hi - lo), b = lo + g * (hi - lo);
-    if (error(a) <= error(b)) hi = b; else lo = a;
+    if (error(a) <= error(b))
+      hi = b;
+    else
+      lo = a;
   }
   return 0.5 * (lo + hi);
 }
@@ -84,12 +89,12 @@ void light_directive(Context& ctx, const std::string& type, const ParamList& p,
     const double cone = p.get_float("coneangle", 30.0);
     const double delta = std::clamp(p.get_float("conedeltaangle", 5.0), 0.0, cone);
     if (!(cone > 0) || cone > 90)
-      throw InputError(where + ": " + construct + ": \"coneangle\" " + std::to_string(cone) +
+      throw InputError(where + ": " + construct + ": \"coneangle\" " + num(cone) +
                        " is outside (0, 90], the cone candela's spot light can have");
     const double power = p.get_float("power", -1);
     if (power > 0) {
-      const double cos_end = std::cos(cone * kPi / 180), cos_start =
-          std::cos((cone - delta) * kPi / 180);
+      const double cos_end = std::cos(cone * kPi / 180),
+                   cos_start = std::cos((cone - delta) * kPi / 180);
       intensity *= power / (2 * kPi * ((1 - cos_start) + (cos_start - cos_end) / 2));
     }
     const Vec3 from = p.get_point3("from", Vec3(0)), to = p.get_point3("to", Vec3(0, 0, 1));
@@ -98,9 +103,9 @@ void light_directive(Context& ctx, const std::string& type, const ParamList& p,
     const double exponent = delta > 0 ? closest_spot_exponent(cone, delta) : 0.0;
     if (delta > 0)
       ctx.note(where, construct,
-               "pbrt's smoothstep falloff over the outer " + std::to_string(delta) +
+               "pbrt's smoothstep falloff over the outer " + num(delta) +
                    " degrees becomes candela's cos^e falloff with the closest exponent e = " +
-                   std::to_string(exponent) + " (least squares over the cone)");
+                   num(exponent) + " (least squares over the cone)");
     lights.push_back({{"type", "spot"},
                       {"position", vec3_json(light_point(ctx, from))},
                       {"direction", vec3_json(light_vector(ctx, to - from))},
@@ -120,7 +125,8 @@ void light_directive(Context& ctx, const std::string& type, const ParamList& p,
                       {"intensity", colour_json(irradiance)}});
   } else if (type == "infinite") {
     if (p.has("filename"))
-      throw InputError(where + ": " + construct + ": \"filename\": pbrt-v4 environment images "
+      throw InputError(where + ": " + construct +
+                       ": \"filename\": pbrt-v4 environment images "
                        "use the equal-area octahedral mapping (a square image), candela's "
                        "environment is equirectangular; convert the image first (e.g. pbrt's "
                        "imgtool makeequiarea inverse) and give a candela scene");
@@ -131,7 +137,8 @@ void light_directive(Context& ctx, const std::string& type, const ParamList& p,
     if (e_v > 0) radiance *= e_v / kPi;  // k_e = pi: a uniform hemisphere's illuminance
     lights.push_back({{"type", "environment"}, {"radiance", colour_json(radiance)}});
   } else {
-    throw InputError(where + ": " + construct + ": unsupported light type; supported: point, "
+    throw InputError(where + ": " + construct +
+                     ": unsupported light type; supported: point, "
                      "spot, distant, infinite");
   }
   ctx.report_unused(p, construct);
@@ -141,10 +148,12 @@ void area_light_directive(Context& ctx, const std::string& type, const ParamList
                           const std::string& where) {
   const std::string construct = "AreaLightSource \"" + type + "\"";
   if (type != "diffuse")
-    throw InputError(where + ": " + construct + ": unsupported area light type; supported: "
+    throw InputError(where + ": " + construct +
+                     ": unsupported area light type; supported: "
                      "diffuse");
   if (p.has("filename"))
-    throw InputError(where + ": " + construct + ": \"filename\" (an image-textured emitter) is "
+    throw InputError(where + ": " + construct +
+                     ": \"filename\" (an image-textured emitter) is "
                      "not supported");
   AreaLight light;
   light.radiance = emitted(ctx, p, "L", construct);

@@ -11,7 +11,9 @@ namespace candela::pbrt {
 
 namespace {
 
-Json colour_json(const Color& c) { return {c.r, c.g, c.b}; }
+Json colour_json(const Color& c) {
+  return {c.r, c.g, c.b};
+}
 
 // A float parameter that may be a "texture": constant float textures are used, others noted.
 double float_param(Context& ctx, const ParamList& p, const std::string& name, double fallback,
@@ -21,7 +23,7 @@ double float_param(Context& ctx, const ParamList& p, const std::string& name, do
     if (it != ctx.float_textures.end()) return it->second;
     ctx.note(p.where(*p.find(name)), construct,
              "float texture '" + *tex + "' for \"" + name + "\" is not constant; using " +
-                 std::to_string(fallback));
+                 num(fallback));
     return fallback;
   }
   return p.get_float(name, fallback);
@@ -37,9 +39,10 @@ double candela_roughness(Context& ctx, const ParamList& p, const std::string& co
     const double u = float_param(ctx, p, "uroughness", r, construct);
     const double v = float_param(ctx, p, "vroughness", r, construct);
     if (u != v)
-      ctx.note(where, construct, "anisotropic roughness (" + std::to_string(u) + ", " +
-                                     std::to_string(v) + ") becomes its mean (candela's GGX is "
-                                     "isotropic)");
+      ctx.note(where, construct,
+               "anisotropic roughness (" + num(u) + ", " + num(v) +
+                   ") becomes its mean (candela's GGX is "
+                   "isotropic)");
     r = 0.5 * (u + v);
   }
   const bool remap = p.get_bool("remaproughness", true);
@@ -58,15 +61,18 @@ double dielectric_eta(Context& ctx, const ParamList& p, const std::string& const
     const std::optional<NamedSpectrum> s = find_named_spectrum(e->strings[0]);
     if (!s || s->kind != NamedSpectrum::Kind::kGlass)
       throw InputError(p.where(*e) + ": " + construct + ": \"spectrum eta\": unknown glass '" +
-                       e->strings[0] + "'; known: glass-BK7, glass-BAF10, glass-FK51A, "
+                       e->strings[0] +
+                       "'; known: glass-BK7, glass-BAF10, glass-FK51A, "
                        "glass-LASF9, glass-F5, glass-F10, glass-F11");
-    ctx.note(where, construct, "dispersion of " + e->strings[0] +
-                                   " is not simulated: ior " + std::to_string(s->ior) +
-                                   " (its value at 550 nm) at every wavelength");
+    ctx.note(where, construct,
+             "dispersion of " + e->strings[0] + " is not simulated: ior " + std::to_string(s->ior) +
+                 " (its value at 550 nm) at every wavelength");
     return s->ior;
   }
-  throw InputError(p.where(*e) + ": " + construct + ": expected \"float eta\" or a named glass "
-                   "\"spectrum eta\", found \"" + e->type + " eta\"");
+  throw InputError(p.where(*e) + ": " + construct +
+                   ": expected \"float eta\" or a named glass "
+                   "\"spectrum eta\", found \"" +
+                   e->type + " eta\"");
 }
 
 // A conductor's eta and k: named metal spectra -> candela preset, rgb -> values;
@@ -94,7 +100,8 @@ void conductor_fresnel(Context& ctx, const ParamList& p, Json& m, const std::str
     if (!q || q->type != "spectrum" || q->strings.size() != 1) return std::nullopt;
     q->used = true;
     std::optional<NamedSpectrum> s = find_named_spectrum(q->strings[0]);
-    if (!s || (s->kind != NamedSpectrum::Kind::kMetalEta && s->kind != NamedSpectrum::Kind::kMetalK))
+    if (!s ||
+        (s->kind != NamedSpectrum::Kind::kMetalEta && s->kind != NamedSpectrum::Kind::kMetalK))
       throw InputError(p.where(*q) + ": " + construct + ": unknown metal spectrum '" +
                        q->strings[0] + "'; known: metal-{Ag,Al,Au,Cu}-{eta,k}");
     return s;
@@ -105,17 +112,17 @@ void conductor_fresnel(Context& ctx, const ParamList& p, Json& m, const std::str
   const std::string metal_k = nk ? nk->metal : (k ? "" : "copper");
   if (!metal_eta.empty() && metal_eta == metal_k) {
     m["preset"] = metal_eta;
-    ctx.note(where, construct,
-             "the spectral eta, k of " + metal_eta + " become candela's RGB preset '" +
-                 metal_eta + "'");
+    ctx.note(
+        where, construct,
+        "the spectral eta, k of " + metal_eta + " become candela's RGB preset '" + metal_eta + "'");
     return;
   }
   if (ne || nk)
     throw InputError(p.where(ne ? *eta : *k) + ": " + construct +
                      ": a named metal spectrum must be given for both eta and k of the same "
                      "metal");
-  m["eta"] = colour_json(get_spectrum(ctx, p, eta_name, SpectrumUse::kUnbounded, construct)
-                             .value_or(Color(1.0)));
+  m["eta"] = colour_json(
+      get_spectrum(ctx, p, eta_name, SpectrumUse::kUnbounded, construct).value_or(Color(1.0)));
   m["k"] = colour_json(
       get_spectrum(ctx, p, k_name, SpectrumUse::kUnbounded, construct).value_or(Color(0.0)));
 }
@@ -147,9 +154,9 @@ std::optional<Color> get_spectrum(Context& ctx, const ParamList& p, const std::s
     const std::optional<NamedSpectrum> s = find_named_spectrum(q->strings[0]);
     if (s && s->kind == NamedSpectrum::Kind::kWhiteIlluminant && use == SpectrumUse::kIlluminant)
       return Color(1.0);
-    throw InputError(what + ": the named spectrum '" + q->strings[0] +
-                     "' is not supported here (spectrum files neither); known names: " +
-                     named_spectrum_list());
+    throw InputError(
+        what + ": the named spectrum '" + q->strings[0] +
+        "' is not supported here (spectrum files neither); known names: " + named_spectrum_list());
   }
   if (q->numbers.size() < 2 || q->numbers.size() % 2 != 0 || !q->strings.empty())
     throw InputError(what + ": expected wavelength-value pairs");
@@ -157,8 +164,9 @@ std::optional<Color> get_spectrum(Context& ctx, const ParamList& p, const std::s
     if (!(q->numbers[i] > q->numbers[i - 2]))
       throw InputError(what + ": wavelengths must increase");
   if (use == SpectrumUse::kIlluminant) return sampled_illuminant_rgb(q->numbers);
-  ctx.note(p.where(*q), construct, "the sampled spectrum \"" + name +
-                                       "\" becomes one RGB value (its colour under white light)");
+  ctx.note(
+      p.where(*q), construct,
+      "the sampled spectrum \"" + name + "\" becomes one RGB value (its colour under white light)");
   return sampled_reflectance_rgb(q->numbers);
 }
 
@@ -167,9 +175,9 @@ Json colour_or_texture(Context& ctx, const ParamList& p, const std::string& name
   if (const std::optional<std::string> tex = p.get_texture(name)) {
     const auto it = ctx.textures.find(*tex);
     if (it == ctx.textures.end())
-      throw InputError(p.where(*p.find(name)) + ": " + construct + ": unknown texture '" + *tex +
-                       "' (spectrum textures defined so far: " +
-                       std::to_string(ctx.textures.size()) + ")");
+      throw InputError(
+          p.where(*p.find(name)) + ": " + construct + ": unknown texture '" + *tex +
+          "' (spectrum textures defined so far: " + std::to_string(ctx.textures.size()) + ")");
     return it->second;
   }
   return colour_json(
@@ -178,15 +186,20 @@ Json colour_or_texture(Context& ctx, const ParamList& p, const std::string& name
 
 void material_directive(Context& ctx, const std::string& name, const std::string& type,
                         const ParamList& p, const std::string& where) {
-  const std::string construct = "Material \"" + type + "\"";
+  const std::string construct = name.find('@') == std::string::npos
+                                    ? "MakeNamedMaterial \"" + name + "\" (" + type + ")"
+                                    : "Material \"" + type + "\"";
   Json m;
   if (type == "diffuse") {
-    m = {{"type", "diffuse"}, {"albedo", colour_or_texture(ctx, p, "reflectance", Color(0.5), construct)}};
+    m = {{"type", "diffuse"},
+         {"albedo", colour_or_texture(ctx, p, "reflectance", Color(0.5), construct)}};
   } else if (type == "diffusetransmission") {
-    m = {{"type", "diffuse"}, {"albedo", colour_or_texture(ctx, p, "reflectance", Color(0.25), construct)}};
+    m = {{"type", "diffuse"},
+         {"albedo", colour_or_texture(ctx, p, "reflectance", Color(0.25), construct)}};
     colour_or_texture(ctx, p, "transmittance", Color(0.25), construct);
-    ctx.note(where, construct, "becomes candela 'diffuse' with its reflectance: the diffuse "
-                               "transmission is dropped");
+    ctx.note(where, construct,
+             "becomes candela 'diffuse' with its reflectance: the diffuse "
+             "transmission is dropped");
   } else if (type == "coateddiffuse") {
     m = {{"type", "rough"},
          {"base", colour_or_texture(ctx, p, "reflectance", Color(0.5), construct)},
@@ -195,9 +208,10 @@ void material_directive(Context& ctx, const std::string& name, const std::string
     for (const char* k : {"thickness", "g", "eta"}) p.get_float(k, 0);
     if (p.has("albedo")) colour_or_texture(ctx, p, "albedo", Color(0.0), construct);
     for (const char* k : {"maxdepth", "nsamples"}) p.get_int(k, 0);
-    ctx.note(where, construct, "becomes candela 'rough' (glTF metallic-roughness: GGX coat "
-                               "with F0 = 0.04, i.e. ior 1.5, over Lambert); the coating's "
-                               "thickness, albedo and its own eta are not simulated");
+    ctx.note(where, construct,
+             "becomes candela 'rough' (glTF metallic-roughness: GGX coat "
+             "with F0 = 0.04, i.e. ior 1.5, over Lambert); the coating's "
+             "thickness, albedo and its own eta are not simulated");
   } else if (type == "conductor" || type == "coatedconductor") {
     m = {{"type", "conductor"}};
     const std::string prefix = type == "conductor" ? "" : "conductor.";
@@ -213,12 +227,14 @@ void material_directive(Context& ctx, const std::string& name, const std::string
   } else if (type == "dielectric" || type == "thindielectric") {
     m = {{"type", "dielectric"}, {"ior", dielectric_eta(ctx, p, construct, where)}};
     if (type == "thindielectric")
-      ctx.note(where, construct, "becomes candela 'dielectric': rays refract into the surface "
-                                 "instead of passing a thin sheet undeviated");
+      ctx.note(where, construct,
+               "becomes candela 'dielectric': rays refract into the surface "
+               "instead of passing a thin sheet undeviated");
     if (type == "dielectric" && candela_roughness(ctx, p, construct, where) > 0)
       ctx.note(where, construct, "the roughness is ignored (candela's dielectric is smooth)");
   } else {
-    throw InputError(where + ": " + construct + ": unsupported material type; supported: "
+    throw InputError(where + ": " + construct +
+                     ": unsupported material type; supported: "
                      "diffuse, coateddiffuse, conductor, coatedconductor, dielectric, "
                      "thindielectric, diffusetransmission");
   }

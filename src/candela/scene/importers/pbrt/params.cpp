@@ -58,8 +58,10 @@ ParamList parse_params(TokenStream& tokens) {
     const size_t name_begin =
         type_end == std::string::npos ? type_end : t->text.find_first_not_of(" \t", type_end);
     if (name_begin == std::string::npos)
-      throw InputError(tokens.where(*t) + ": expected a parameter declaration \"type name\", "
-                       "found \"" + t->text + "\"");
+      throw InputError(tokens.where(*t) +
+                       ": expected a parameter declaration \"type name\", "
+                       "found \"" +
+                       t->text + "\"");
     p.type = canonical_type(t->text.substr(type_begin, type_end - type_begin));
     p.name = t->text.substr(name_begin, t->text.find_first_of(" \t", name_begin) - name_begin);
     bool known = false;
@@ -129,7 +131,7 @@ const Param& ParamList::expect(const Param& p, const std::vector<std::string>& t
   bool ok = false;
   for (const std::string& t : types) ok = ok || t == p.type;
   const size_t have = p.numbers.size() + p.strings.size() + p.bools.size();
-  const bool values_ok = (std::string(what) == "a string" ? p.strings.size()
+  const bool values_ok = (std::string(what) == "a string"        ? p.strings.size()
                           : std::string(what) == "true or false" ? p.bools.size()
                                                                  : p.numbers.size()) == have;
   if (!ok || !values_ok || (count != 0 && have != count) || have == 0)
@@ -167,8 +169,7 @@ std::string ParamList::get_string(const std::string& name, const std::string& fa
 Vec3 ParamList::get_point3(const std::string& name, const Vec3& fallback) const {
   const Param* p = find(name);
   if (!p) return fallback;
-  const std::vector<double>& v =
-      expect(*p, {"point3", "vector3", "normal"}, 3, "x y z").numbers;
+  const std::vector<double>& v = expect(*p, {"point3", "vector3", "normal"}, 3, "x y z").numbers;
   return Vec3(v[0], v[1], v[2]);
 }
 
@@ -193,7 +194,8 @@ std::vector<Vec3> ParamList::get_point3s(const std::string& name) const {
   const Param* p = find(name);
   std::vector<Vec3> out;
   if (!p) return out;
-  const std::vector<double>& v = expect(*p, {"point3", "vector3", "normal"}, 0, "x y z ...").numbers;
+  const std::vector<double>& v =
+      expect(*p, {"point3", "vector3", "normal"}, 0, "x y z ...").numbers;
   if (v.size() % 3 != 0)
     throw InputError(where(*p) + ": parameter \"" + p->type + " " + name +
                      "\": expected a multiple of 3 numbers, found " + std::to_string(v.size()));

@@ -28,8 +28,8 @@ struct Param {
 class ParamList {
  public:
   ParamList() = default;
-  ParamList(std::vector<Param> params, std::string file) : params_(std::move(params)),
-                                                           file_(std::move(file)) {}
+  ParamList(std::vector<Param> params, std::string file)
+      : params_(std::move(params)), file_(std::move(file)) {}
 
   const Param* find(const std::string& name) const;
   bool has(const std::string& name) const { return find(name) != nullptr; }

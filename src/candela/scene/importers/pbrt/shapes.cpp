@@ -99,9 +99,10 @@ TriangleMeshShape read_mesh(Context& ctx, const ParamList& p, const std::string&
   if (indices.empty() && static_cast<int>(mesh.positions.size()) == corners)
     for (int i = 0; i < corners; ++i) indices.push_back(i);
   if (indices.empty() || indices.size() % corners != 0)
-    throw InputError(where + ": " + construct + ": expected \"integer indices\" with a multiple "
-                     "of " + std::to_string(corners) + " values, found " +
-                     std::to_string(indices.size()));
+    throw InputError(where + ": " + construct +
+                     ": expected \"integer indices\" with a multiple "
+                     "of " +
+                     std::to_string(corners) + " values, found " + std::to_string(indices.size()));
   for (int i : indices)
     if (i < 0 || i >= static_cast<int>(mesh.positions.size()))
       throw InputError(where + ": " + construct + ": vertex index " + std::to_string(i) +
@@ -109,9 +110,8 @@ TriangleMeshShape read_mesh(Context& ctx, const ParamList& p, const std::string&
                        " positions \"P\")");
   const auto per_vertex = [&](size_t n, const char* what) {
     if (n != 0 && n != mesh.positions.size())
-      throw InputError(where + ": " + construct + ": expected one \"" + what +
-                       "\" per position (" + std::to_string(mesh.positions.size()) +
-                       "), found " + std::to_string(n));
+      throw InputError(where + ": " + construct + ": expected one \"" + what + "\" per position (" +
+                       std::to_string(mesh.positions.size()) + "), found " + std::to_string(n));
   };
   mesh.uvs = p.get_point2s(p.has("uv") ? "uv" : "st");
   per_vertex(mesh.uvs.size(), "uv");
@@ -160,7 +160,8 @@ void disk(Context& ctx, const ParamList& p, const std::string& where) {
   const double ri = p.get_float("innerradius", 0.0);
   const double phimax = std::clamp(p.get_float("phimax", 360.0), 0.0, 360.0) * kPi / 180.0;
   if (!(r > 0) || ri < 0 || ri >= r || !(phimax > 0))
-    throw InputError(where + ": Shape \"disk\": expected radius > innerradius >= 0 and "
+    throw InputError(where +
+                     ": Shape \"disk\": expected radius > innerradius >= 0 and "
                      "phimax > 0");
   const int n = std::max(3, static_cast<int>(std::ceil(kDiskSegments * phimax / (2 * kPi))));
   TriangleMeshShape mesh;
@@ -187,7 +188,7 @@ void disk(Context& ctx, const ParamList& p, const std::string& where) {
   }
   ctx.note(where, "Shape \"disk\"",
            "triangulated into " + std::to_string(n) + " segments (area " +
-               std::to_string(std::sin(phimax / n) / (phimax / n)) + " of the disk's)");
+               num(std::sin(phimax / n) / (phimax / n)) + " of the disk's)");
   add_mesh(ctx, std::move(mesh), where, "Shape \"disk\"");
 }
 
@@ -196,7 +197,8 @@ void sphere(Context& ctx, const ParamList& p, const std::string& where) {
   if (p.has("zmin") || p.has("zmax") || p.has("phimax")) {
     const double zmin = p.get_float("zmin", -r), zmax = p.get_float("zmax", r);
     if (zmin > -r || zmax < r || p.get_float("phimax", 360.0) < 360.0)
-      throw InputError(where + ": Shape \"sphere\": partial spheres (zmin, zmax, phimax) are "
+      throw InputError(where +
+                       ": Shape \"sphere\": partial spheres (zmin, zmax, phimax) are "
                        "not supported; candela's sphere is whole");
   }
   if (!(r > 0)) throw InputError(where + ": Shape \"sphere\": expected \"float radius\" > 0");
@@ -204,20 +206,25 @@ void sphere(Context& ctx, const ParamList& p, const std::string& where) {
   const Mat4 m = ctx.to_candela(ctx.gs.ctm);
   const std::optional<double> s = similarity_scale(m);
   if (!s)
-    throw InputError(where + ": Shape \"sphere\": the transform is not a similarity (uniform "
+    throw InputError(where +
+                     ": Shape \"sphere\": the transform is not a similarity (uniform "
                      "scale, rotation, translation); candela has no ellipsoids");
   if (ctx.gs.reverse_orientation && ctx.gs.area_light && !ctx.gs.area_light->two_sided)
-    throw InputError(where + ": Shape \"sphere\": a one-sided area light on a sphere under "
+    throw InputError(where +
+                     ": Shape \"sphere\": a one-sided area light on a sphere under "
                      "ReverseOrientation emits inwards; candela's sphere emits outwards only");
   const double area = 4 * kPi * (r * *s) * (r * *s);
   const std::string material = shape_material(ctx, area, where, "Shape \"sphere\"");
-  ctx.shape_list().push_back({{"type", "sphere"}, {"center", {0.0, 0.0, 0.0}}, {"radius", r},
-                              {"material", material}, {"transform", matrix_json(m)}});
+  ctx.shape_list().push_back({{"type", "sphere"},
+                              {"center", {0.0, 0.0, 0.0}},
+                              {"radius", r},
+                              {"material", material},
+                              {"transform", matrix_json(m)}});
 }
 
 void plymesh(Context& ctx, const ParamList& p, const std::string& where) {
-  const std::string file = ctx.resolve(p.get_string("filename", ""), where,
-                                       "Shape \"plymesh\" \"filename\"");
+  const std::string file =
+      ctx.resolve(p.get_string("filename", ""), where, "Shape \"plymesh\" \"filename\"");
   if (p.has("displacement") || p.has("edgelength")) {
     p.get_texture("displacement");
     p.get_float("edgelength", 1.0);
@@ -259,7 +266,8 @@ void shape_directive(Context& ctx, const std::string& type, const ParamList& par
   } else if (type == "plymesh") {
     plymesh(ctx, params, where);
   } else {
-    throw InputError(where + ": " + construct + ": unsupported shape type; supported: "
+    throw InputError(where + ": " + construct +
+                     ": unsupported shape type; supported: "
                      "trianglemesh, plymesh, bilinearmesh, sphere, disk");
   }
   ctx.report_unused(params, construct);

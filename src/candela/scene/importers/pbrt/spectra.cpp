@@ -74,7 +74,8 @@ Color sampled_illuminant_rgb(const std::vector<double>& pairs) {
 
 Color sampled_reflectance_rgb(const std::vector<double>& pairs) {
   const Color white = xyz_to_linear_srgb(integrate_xyz([](double) { return 1.0; }));
-  const Color c = xyz_to_linear_srgb(integrate_xyz([&](double l) { return sample_pairs(pairs, l); }));
+  const Color c =
+      xyz_to_linear_srgb(integrate_xyz([&](double l) { return sample_pairs(pairs, l); }));
   return glm::max(c / white, Color(0.0));
 }
 

@@ -3,9 +3,10 @@
 // What an RGB value means in pbrt-v4: "rgb L" of a light is an RGBIlluminantSpectrum (the RGB's
 // sigmoid spectrum times the colour space's illuminant, D65 for sRGB), and the lights divide
 // their scale by SpectrumToPhotometric(L), which for an RGBIlluminantSpectrum is the luminance of
-// the illuminant alone (lights.cpp, PointLight::Create etc.). The default "cie1931" sensor (film.cpp,
-// PixelSensor) records XYZ = integral of L * xyz_bar and the RGB film converts XYZ to sRGB, so
-// "rgb L [r g b]" renders as (r, g, b) in an sRGB film (up to the sigmoid fit), and reflectances
+// the illuminant alone (lights.cpp, PointLight::Create etc.). The default "cie1931" sensor
+// (film.cpp, PixelSensor) records XYZ = integral of L * xyz_bar and the RGB film converts XYZ to
+// sRGB, so "rgb L [r g b]" renders as (r, g, b) in an sRGB film (up to the sigmoid fit), and
+// reflectances
 // ("rgb reflectance", RGBAlbedoSpectrum) likewise: RGB passes through unchanged.
 // Any other emission spectrum (blackbody, sampled, named) is normalised by the same division to a
 // luminance of 1 (times "scale"), so only its chromaticity matters: XYZ / Y -> sRGB.

@@ -53,12 +53,24 @@ std::optional<Token> Tokenizer::next() {
       if (pos_ >= text_.size()) continue;
       const char e = text_[pos_++];
       switch (e) {
-        case 'b': token.text += '\b'; break;
-        case 'f': token.text += '\f'; break;
-        case 'n': token.text += '\n'; break;
-        case 'r': token.text += '\r'; break;
-        case 't': token.text += '\t'; break;
-        default: token.text += e; break;  // \\ \' \"
+        case 'b':
+          token.text += '\b';
+          break;
+        case 'f':
+          token.text += '\f';
+          break;
+        case 'n':
+          token.text += '\n';
+          break;
+        case 'r':
+          token.text += '\r';
+          break;
+        case 't':
+          token.text += '\t';
+          break;
+        default:
+          token.text += e;
+          break;  // \\ \' \"
       }
     }
     return token;

@@ -322,5 +322,68 @@ ObjectInstance "ball"
                 {{1, 0, 0, -3}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}}, "instance");
 }
 
+TEST(ImportPbrtShapes, DiskIsTriangulatedWithANote) {
+  const std::string path = write_pbrt("disk.pbrt", R"(
+Camera "perspective"
+WorldBegin
+Shape "disk" "float radius" 2 "float height" 0.5
+Shape "disk" "float radius" 2 "float innerradius" 1 "float phimax" 180
+)");
+  const ImportedScene s = import_pbrt(path);
+  const TriangleMeshShape& full = s.meshes.at(s.document["shapes"][0]["file"]);
+  EXPECT_EQ(full.triangles.size(), 64u);
+  for (const Vec3& p : full.positions) EXPECT_EQ(p.z, 0.5);
+  const TriangleMeshShape& half = s.meshes.at(s.document["shapes"][1]["file"]);
+  EXPECT_EQ(half.triangles.size(), 64u);  // 32 segments of an annulus, 2 triangles each
+  bool noted = false;
+  for (const std::string& n : s.notes) noted |= n.find("64 segments") != std::string::npos;
+  EXPECT_TRUE(noted);
+}
+
+TEST(ImportPbrtLights, AreaLightPowerAndBlackbody) {
+  const std::string path = write_pbrt("area_power.pbrt", R"(
+Camera "perspective"
+WorldBegin
+AttributeBegin
+  AreaLightSource "diffuse" "float power" 10
+  Shape "trianglemesh" "point3 P" [0 0 0 2 0 0 2 2 0 0 2 0] "integer indices" [0 1 2 0 2 3]
+AttributeEnd
+AttributeBegin
+  AreaLightSource "diffuse" "blackbody L" 3000 "bool twosided" true "float scale" 2
+  Shape "sphere"
+AttributeEnd
+)");
+  const ImportedScene s = import_pbrt(path);
+  const Json& m = s.document["materials"];
+  // pbrt-v4 DiffuseAreaLight::Create: L = power / (pi * area) for a one-sided emitter.
+  const std::string quad = s.document["shapes"][0]["material"];
+  EXPECT_NEAR(m[quad]["emission"][1].get<double>(), 10 / (kPi * 4), 1e-12);
+  EXPECT_EQ(m[quad]["two_sided"], false);
+  const std::string ball = s.document["shapes"][1]["material"];
+  const Color bb = pbrt::blackbody_rgb(3000) * 2.0;
+  EXPECT_NEAR(m[ball]["emission"][0].get<double>(), bb.r, 1e-12);
+  EXPECT_NEAR(m[ball]["emission"][2].get<double>(), bb.b, 1e-12);
+  EXPECT_GT(bb.r, bb.b);  // 3000 K is reddish
+  EXPECT_EQ(m[ball]["two_sided"], true);
+}
+
+TEST(ImportPbrtMaterials, ImageTextureKeepsTheUvMapping) {
+  const std::string image = std::string(CANDELA_SOURCE_DIR) + "/docs/cornell_box_path.png";
+  const std::string path = write_pbrt("imagemap.pbrt", R"(
+Camera "perspective"
+WorldBegin
+Texture "wood" "spectrum" "imagemap" "string filename" ")" +
+                                                           image + R"("
+    "float uscale" 2 "float vscale" 3 "float udelta" 0.5
+Material "diffuse" "texture reflectance" "wood"
+Shape "sphere"
+)");
+  const ImportedScene s = import_pbrt(path);
+  const Json& albedo = s.document["materials"].begin().value()["albedo"];
+  EXPECT_EQ(
+      albedo,
+      Json({{"type", "image"}, {"file", image}, {"scale", {2.0, 3.0}}, {"offset", {0.5, 0.0}}}));
+}
+
 }  // namespace
 }  // namespace candela

@@ -38,6 +38,8 @@ std::string Context::resolve(const std::string& name, const std::string& where,
                              const std::string& construct) const {
   namespace fs = std::filesystem;
   const fs::path p(name);
+  if (name.empty())
+    throw InputError(where + ": " + construct + ": expected a file name, found \"\"");
   if (p.is_absolute()) {
     if (!fs::exists(p))
       throw InputError(where + ": " + construct + ": file '" + name + "' not found");

@@ -238,10 +238,13 @@ void handle(Context& ctx, const Token& tok) {
              d == "MakeNamedMedium" || d == "MediumInterface" || d == "Attribute" ||
              d == "TransformTimes" || d == "ActiveTransform") {
     // Directives that take words or numbers rather than a parameter list.
-    if (d == "ActiveTransform") {
-      std::optional<Token> t = ctx.tokens.next();
-      ctx.note(where, d, "ignored (candela has no motion blur)");
-      if (t && t->text == "All") return;
+    if (d == "ActiveTransform") {  // ActiveTransform StartTime | EndTime | All
+      const std::optional<Token> t = ctx.tokens.next();
+      if (!t || t->quoted || (t->text != "StartTime" && t->text != "EndTime" && t->text != "All"))
+        throw InputError(where + ": ActiveTransform: expected StartTime, EndTime or All");
+      if (t->text != "All")
+        ctx.note(where, d + " " + t->text,
+                 "ignored: transforms apply to both times (candela has no motion blur)");
       return;
     }
     if (d == "TransformTimes") {
@@ -259,8 +262,9 @@ void handle(Context& ctx, const Token& tok) {
     const std::string arg = quoted(ctx, d, "a name");
     if (d == "Option") {  // Option "type name" value, or [ values ]
       std::optional<Token> t = ctx.tokens.next();
-      while (t && !t->quoted && t->text == "[" && (t = ctx.tokens.next()) && t->text != "]") {
-      }
+      if (t && !t->quoted && t->text == "[")
+        while ((t = ctx.tokens.next()) && (t->quoted || t->text != "]")) {
+        }
     } else {
       params();
     }

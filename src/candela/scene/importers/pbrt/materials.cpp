@@ -205,9 +205,9 @@ void material_directive(Context& ctx, const std::string& name, const std::string
          {"base", colour_or_texture(ctx, p, "reflectance", Color(0.5), construct)},
          {"roughness", candela_roughness(ctx, p, construct, where)},
          {"metallic", 0.0}};
-    for (const char* k : {"thickness", "g", "eta"}) p.get_float(k, 0);
-    if (p.has("albedo")) colour_or_texture(ctx, p, "albedo", Color(0.0), construct);
-    for (const char* k : {"maxdepth", "nsamples"}) p.get_int(k, 0);
+    // Named in the note below, whatever their type.
+    for (const char* k : {"thickness", "g", "eta", "albedo", "maxdepth", "nsamples"})
+      if (const Param* q = p.find(k)) q->used = true;
     ctx.note(where, construct,
              "becomes candela 'rough' (glTF metallic-roughness: GGX coat "
              "with F0 = 0.04, i.e. ior 1.5, over Lambert); the coating's "

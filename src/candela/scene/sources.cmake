@@ -17,6 +17,13 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/importers/pbrt_importer.cpp
   # Mitsuba 3
   ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba_importer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_xml.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_values.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_materials.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_shapes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_serialized.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_sensor.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/importers/mitsuba/mitsuba_emitters.cpp
   # Tungsten
   ${CMAKE_CURRENT_LIST_DIR}/importers/tungsten_importer.cpp
   # PLY / glTF / mesh files

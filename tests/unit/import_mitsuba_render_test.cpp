@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 
 #include "../analytic/render_util.h"
 #include "candela/core/math.h"
+#include "candela/image/image_io.h"
 #include "candela/scene/scene_json.h"
 #include "import_mitsuba_test_util.h"
 
@@ -96,6 +98,49 @@ TEST(ImportMitsubaRender, CameraHandednessPutsTheSphereWhereMitsubaDoes) {
   ASSERT_GT(n, 4);
   EXPECT_NEAR(sx / n, expect_x, 1.0);
   EXPECT_NEAR(sy / n, expect_y, 1.0);
+}
+
+// Bitterli's Cornell box (CC0) written as a Mitsuba 3 scene (rectangles, cubes with to_world
+// matrices, an area emitter, lookat camera, max_depth 65) against the Tungsten render shipped with
+// the scene (../shared/verify/cornell): the image mean within 1 % and every 8 x 8 block of a
+// 64 x 64 render within 3 % of the reference averaged over the same pixels, each plus 5 standard
+// errors.
+TEST(ImportMitsubaRender, BitterliCornellBoxMatchesTheTungstenReference) {
+  const std::string reference_path = std::string(CANDELA_SHARED_DIR) +
+                                     "/verify/cornell/bitterli_cc0/cornell-box_TungstenRender.exr";
+  if (!std::filesystem::exists(reference_path)) GTEST_SKIP() << reference_path << " not found";
+  auto scene = load(kData + "cornell/cornell-box.xml");
+  EXPECT_EQ(scene->render.max_depth, 64);  // Tungsten's max_bounces 64
+  const int size = 64;
+  scene->camera.width = scene->camera.height = size;
+  const Rendered r = render(std::move(scene), "path", 64);
+  const Image reference = read_image(reference_path);
+  ASSERT_EQ(reference.width, 1024);
+  const int f = reference.width / size;
+  auto reference_mean = [&](int x0, int y0, int x1, int y1) {
+    Color sum(0.0);
+    for (int y = y0 * f; y < y1 * f; ++y)
+      for (int x = x0 * f; x < x1 * f; ++x) sum += reference.at(x, y);
+    return sum / double((x1 - x0) * (y1 - y0) * f * f);
+  };
+  const RegionEstimate all = image_estimate(r.film());
+  const Color ref_all = reference_mean(0, 0, size, size);
+  std::printf("cornell: mean (%.5f, %.5f, %.5f) vs Tungsten (%.5f, %.5f, %.5f)\n", all.mean.r,
+              all.mean.g, all.mean.b, ref_all.r, ref_all.g, ref_all.b);
+  for (int c = 0; c < 3; ++c)
+    EXPECT_NEAR(all.mean[c], ref_all[c], 0.01 * ref_all[c] + 5 * all.standard_error[c]) << c;
+  double worst = 0;
+  for (int by = 0; by < size; by += 8)
+    for (int bx = 0; bx < size; bx += 8) {
+      const RegionEstimate b = region_estimate(r.film(), bx, by, bx + 8, by + 8);
+      const Color ref = reference_mean(bx, by, bx + 8, by + 8);
+      for (int c = 0; c < 3; ++c) {
+        EXPECT_NEAR(b.mean[c], ref[c], 0.03 * ref[c] + 5 * b.standard_error[c])
+            << "block " << bx << "," << by << " channel " << c;
+        worst = std::max(worst, std::abs(b.mean[c] / ref[c] - 1));
+      }
+    }
+  std::printf("cornell: largest block difference %.2f %%\n", 100 * worst);
 }
 
 }  // namespace

@@ -14,15 +14,22 @@ namespace candela {
 ImportedScene import_mitsuba(const std::string& path) {
   using namespace mitsuba;
   Context c(path);
-  const std::vector<pugi::xml_node> children =
-      c.scene_children(c.file_of(pugi::xml_node()).document.document_element());
-  // <default name value>: the first definition of a name wins (parser.cpp), wherever it is.
-  for (pugi::xml_node n : children) {
-    if (std::string(n.name()) != "default") continue;
-    const std::string name = c.required_attribute(n, "name");
-    if (name.empty()) c.fail(n, "<default>: name must be non-empty");
-    c.parameters.emplace(name, c.required_attribute(n, "value"));
-  }
+  const pugi::xml_node root = c.file_of(pugi::xml_node()).document.document_element();
+  // <default name value>: the first definition of a name wins (parser.cpp). Those of the main
+  // file first, so that an <include filename="$dir/..."> can use them.
+  auto add_defaults = [&c](const std::vector<pugi::xml_node>& nodes) {
+    for (pugi::xml_node n : nodes) {
+      if (std::string(n.name()) != "default") continue;
+      const std::string name = c.required_attribute(n, "name");
+      if (name.empty()) c.fail(n, "<default>: name must be non-empty");
+      c.parameters.emplace(name, c.required_attribute(n, "value"));
+    }
+  };
+  std::vector<pugi::xml_node> top;
+  for (pugi::xml_node n : root.children("default")) top.push_back(n);
+  add_defaults(top);
+  const std::vector<pugi::xml_node> children = c.scene_children(root);
+  add_defaults(children);
   for (pugi::xml_node n : children) {
     if (const auto id = c.attribute(n, "id")) {
       if (c.ids.count(*id)) c.fail(n, fmt::format("id '{}' is defined twice", *id));
@@ -67,7 +74,7 @@ ImportedScene import_mitsuba(const std::string& path) {
     }
   }
   if (!have_sensor)
-    c.fail(c.file_of(pugi::xml_node()).document.document_element(),
+    c.fail(root,
            "the scene has no <sensor>; candela needs a camera (add <sensor type=\"perspective\">)");
   if (c.out.document["lights"].empty()) c.out.document.erase("lights");
   return std::move(c.out);

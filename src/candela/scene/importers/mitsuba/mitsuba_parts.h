@@ -62,6 +62,7 @@ class Context {
 
  private:
   std::vector<std::unique_ptr<XmlFile>> files_;
+  std::vector<std::string> include_stack_;  // absolute paths of the files being included
 };
 
 // The named properties of one plugin element (<float name=...>, <rgb>, <ref>, nested objects).

@@ -117,7 +117,9 @@ void convert_sensor(Context& c, pugi::xml_node sensor) {
     camera["lens_radius"] = p.number("aperture_radius", 0.0);
     camera["focus_distance"] = p.number("focus_distance", p.number("far_clip", 1e4));
   }
-  for (const char* ignored : {"near_clip", "far_clip", "shutter_open", "shutter_close"})
+  // focus_distance: sensor.cpp reads it for every projective camera; a pinhole has no use for it.
+  for (const char* ignored :
+       {"near_clip", "far_clip", "shutter_open", "shutter_close", "focus_distance"})
     p.mark_used(ignored);
   for (pugi::xml_node sampler : p.children("sampler")) {
     Props s(c, sampler);

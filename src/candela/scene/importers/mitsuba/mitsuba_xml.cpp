@@ -158,11 +158,14 @@ std::vector<pugi::xml_node> Context::scene_children(pugi::xml_node scene) {
       continue;
     }
     const std::string path = absolute_path(child, required_attribute(child, "filename"));
-    for (const auto& f : files_)
-      if (fs::absolute(fs::path(f->path)).lexically_normal().string() == path)
-        fail(child, fmt::format("'{}' includes itself", path));
+    const std::string self =
+        fs::absolute(fs::path(file_of(child).path)).lexically_normal().string();
+    include_stack_.push_back(self);
+    if (std::find(include_stack_.begin(), include_stack_.end(), path) != include_stack_.end())
+      fail(child, fmt::format("'{}' includes itself (an include cycle)", path));
     const XmlFile& included = load(path, &file_of(child), child);
     const std::vector<pugi::xml_node> inner = scene_children(included.document.document_element());
+    include_stack_.pop_back();
     children.insert(children.end(), inner.begin(), inner.end());
   }
   return children;

@@ -100,6 +100,85 @@ TEST(ImportMitsubaRender, CameraHandednessPutsTheSphereWhereMitsubaDoes) {
   EXPECT_NEAR(sy / n, expect_y, 1.0);
 }
 
+// Where a point of a rectangle lands in Mitsuba's image (its camera formulas, inverted) and which
+// texel Mitsuba looks up there (rectangle.cpp uv, to_uv, checkerboard.cpp; bitmap v = 0 at the
+// top row), against candela's render of the imported scene under a light that shows the albedo.
+struct MitsubaView {
+  int width = 48, height = 32;
+  double tan_half = std::tan(20 * kPi / 180);  // fov 40 along x
+  // The camera at (0, 0, 5) looks at the origin, up +y: Mitsuba's frame is left = -x, up = +y,
+  // dir = -z. Returns the point of z = 0 seen through the centre of pixel (px, py).
+  Vec2 hit(int px, int py) const {
+    const double sx = (px + 0.5) / width, sy = (py + 0.5) / height, aspect = double(width) / height;
+    const double cx = 1 - 2 * sx, cy = (1 - 2 * sy) / aspect;  // inverse of perspective_projection
+    const Vec3 d = cx * tan_half * Vec3(-1, 0, 0) + cy * tan_half * Vec3(0, 1, 0) + Vec3(0, 0, -1);
+    return Vec2(5 * d.x, 5 * d.y);
+  }
+};
+
+constexpr const char* kTextureScene = R"(<scene version="3.0.0">
+  <sensor type="perspective"><float name="fov" value="40"/>
+    <transform name="to_world"><lookat origin="0, 0, 5" target="0, 0, 0" up="0, 1, 0"/></transform>
+    <film type="hdrfilm"><integer name="width" value="48"/><integer name="height" value="32"/></film></sensor>
+  <shape type="rectangle"><transform name="to_world"><scale x="2" y="2"/></transform>
+    <bsdf type="diffuse">{}</bsdf></shape>
+  <emitter type="directional"><vector name="direction" x="0" y="0" z="-1"/><rgb name="irradiance" value="3.14159265358979"/></emitter>
+</scene>)";
+
+TEST(ImportMitsubaRender, CheckerboardLandsWhereMitsubaPutsIt) {
+  const std::string path = write_file("checker.xml", fmt::format(kTextureScene, R"(
+    <texture type="checkerboard" name="reflectance"><rgb name="color0" value="0.8, 0.1, 0.1"/>
+      <rgb name="color1" value="0.1, 0.1, 0.8"/><transform name="to_uv"><scale x="3" y="2"/></transform></texture>)"));
+  const MitsubaView view;
+  const Rendered r = render(load(path), "local", 1, {"local.model=brdf"});
+  int checked = 0;
+  for (int py = 0; py < view.height; ++py)
+    for (int px = 0; px < view.width; ++px) {
+      const Vec2 p = view.hit(px, py) / 2.0;                          // rectangle-local
+      const double u = 3 * (p.x / 2 + 0.5), v = 2 * (p.y / 2 + 0.5);  // uv, then to_uv
+      const double fu = u - std::floor(u), fv = v - std::floor(v);
+      auto near_edge = [](double f) { return f < 0.03 || f > 0.97 || std::abs(f - 0.5) < 0.03; };
+      if (near_edge(fu) || near_edge(fv)) continue;
+      const bool colour0 = (fu > 0.5) == (fv > 0.5);
+      const Color c = r.film().pixel(px, py);
+      EXPECT_EQ(c.r > c.b, colour0) << px << "," << py << " " << c.r << " " << c.b;
+      ++checked;
+    }
+  EXPECT_GT(checked, view.width * view.height / 2);
+}
+
+TEST(ImportMitsubaRender, BitmapLandsWhereMitsubaPutsIt) {
+  // A 2 x 2 PFM (rows stored bottom to top): top row red, green; bottom row blue, white.
+  std::string pfm = "PF\n2 2\n-1.0\n";
+  const float rows[2][2][3] = {{{0, 0, 1}, {1, 1, 1}}, {{1, 0, 0}, {0, 1, 0}}};  // bottom, top
+  pfm.append(reinterpret_cast<const char*>(rows), sizeof(rows));
+  write_file("quads.pfm", pfm);
+  const std::string path = write_file("bitmap.xml", fmt::format(kTextureScene, R"(
+    <texture type="bitmap" name="reflectance"><string name="filename" value="quads.pfm"/></texture>)"));
+  const MitsubaView view;
+  const Rendered r = render(load(path), "local", 1, {"local.model=brdf"});
+  // Mitsuba's texel (i, j) of the 2 x 2 image, row j = 0 at the top, sits at uv = ((i + .5) / 2,
+  // (j + .5) / 2), i.e. at rectangle-local (2 uv - 1) and world 2 (2 uv - 1) = (-1 or 1, -1 or 1).
+  const Color texel[2][2] = {{Color(1, 0, 0), Color(0, 1, 0)}, {Color(0, 0, 1), Color(1, 1, 1)}};
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) {
+      const Vec2 world(2 * (2 * (i + 0.5) / 2 - 1), 2 * (2 * (j + 0.5) / 2 - 1));
+      int best_x = 0, best_y = 0;
+      double best = 1e9;
+      for (int py = 0; py < view.height; ++py)
+        for (int px = 0; px < view.width; ++px)
+          if (const double d = glm::length(view.hit(px, py) - world); d < best) {
+            best = d;
+            best_x = px;
+            best_y = py;
+          }
+      const Color c = r.film().pixel(best_x, best_y);
+      for (int k = 0; k < 3; ++k)
+        EXPECT_NEAR(c[k], texel[j][i][k], 0.15)
+            << "texel " << i << "," << j << " at pixel " << best_x << "," << best_y;
+    }
+}
+
 // Bitterli's Cornell box (CC0) written as a Mitsuba 3 scene (rectangles, cubes with to_world
 // matrices, an area emitter, lookat camera, max_depth 65) against the Tungsten render shipped with
 // the scene (../shared/verify/cornell): the image mean within 1 % and every 8 x 8 block of a

@@ -177,6 +177,24 @@ TEST(ImportMitsuba, IncludeSplicesTheOtherFile) {
   EXPECT_EQ(s.document["shapes"][1]["material"], "grey");
 }
 
+TEST(ImportMitsuba, IncludeNamesMayUseDefaultsAndCyclesAreRefused) {
+  std::filesystem::create_directories(mitsuba_temp_dir() / "parts");
+  write_file("parts/ball.xml", R"(<scene version="3.0.0"><shape type="sphere"/></scene>)");
+  const ImportedScene s =
+      import_body(R"(<default name="dir" value="parts"/><include filename="$dir/ball.xml"/>)");
+  EXPECT_EQ(s.document["shapes"].size(), 1u);
+  const std::string a =
+      write_file("a.xml", R"(<scene version="3.0.0"><include filename="b.xml"/></scene>)");
+  const std::string b =
+      write_file("b.xml", "<scene version=\"3.0.0\">\n<include filename=\"a.xml\"/></scene>");
+  EXPECT_EQ(import_error(a),
+            fmt::format("{}:2: /scene/include: '{}' includes itself (an include cycle)", b, a));
+  const std::string missing = scene_file(R"(<include filename="nowhere.xml"/>)");
+  EXPECT_TRUE(
+      has_text(import_error(missing), fmt::format("/scene/include: included file '{}' not found",
+                                                  (mitsuba_temp_dir() / "nowhere.xml").string())));
+}
+
 TEST(ImportMitsuba, NamedBsdfs) {
   const ImportedScene s = import_body(R"(
     <bsdf type="conductor" id="gold"><string name="material" value="Au"/></bsdf>

@@ -76,10 +76,7 @@ std::string Context::where(pugi::xml_node node) const {
       ++count;
       if (s == n) index = count;
     }
-    int later = 0;
-    for (pugi::xml_node s = n.next_sibling(n.name()); s; s = s.next_sibling(n.name())) ++later;
-    parts.push_back(count + later > 1 || index > 1 ? fmt::format("{}[{}]", n.name(), index)
-                                                   : std::string(n.name()));
+    parts.push_back(count > 1 ? fmt::format("{}[{}]", n.name(), index) : std::string(n.name()));
   }
   std::string xpath;
   for (auto it = parts.rbegin(); it != parts.rend(); ++it) xpath += "/" + *it;

@@ -14,7 +14,7 @@ target_link_libraries(candela
   PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
           # TinyGLTF before assimp: assimp links Debian's libdraco, which exports its own,
           # incompatible copy of tinygltf::TinyGLTF; the first library that the dynamic linker
-          # loads provides the symbols (docs/import/ply_gltf.md, "Build").
+          # loads provides the symbols (docs/IMPORT.md, "Build").
           TinyGLTF::TinyGLTF assimp::assimp pugixml::pugixml ZLIB::ZLIB
           # gl/: headless OpenGL through EGL (../shared/notes/opengl.md, "CMake").
           OpenGL::OpenGL OpenGL::EGL)

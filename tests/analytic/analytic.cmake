@@ -12,3 +12,5 @@ candela_add_test(compare_test ${CMAKE_CURRENT_LIST_DIR}/compare_test.cpp)
 candela_add_test(whitted_lpe_test ${CMAKE_CURRENT_LIST_DIR}/whitted_lpe_test.cpp)
 # Light path expressions in `radiosity` (docs/LPE.md).
 candela_add_test(radiosity_lpe_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_lpe_test.cpp)
+# Interchange (issue 14): convert round trips bit for bit; pbrt-v4 and Tungsten imports agree.
+candela_add_test(interchange_test ${CMAKE_CURRENT_LIST_DIR}/interchange_test.cpp)

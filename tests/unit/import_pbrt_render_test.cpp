@@ -83,24 +83,18 @@ TEST(ImportPbrtCornell, LoadsAndMatchesTheTungstenReference) {
   std::printf("cornell (pbrt-v4 import): largest 8x8 block difference %.2f %%\n", 100 * worst);
 }
 
-// load_scene() on a .pbrt file needs the loader's `ply` shapes for in-memory meshes (another
-// part of issue 14): skipped until it lands; then it must give the Scene of the inline shim.
+// load_scene() on a .pbrt file gives the Scene of import_pbrt + load_scene_document.
 TEST(ImportPbrtCornell, LoadSceneReadsThePbrtFileDirectly) {
   const std::string path =
       std::string(CANDELA_SHARED_DIR) + "/verify/cornell/bitterli_cc0/pbrt-v4_scene.pbrt";
-  std::unique_ptr<Scene> direct;
-  try {
-    direct = std::make_unique<Scene>(load_scene(path));
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "the loader does not read in-memory ply meshes yet: " << e.what();
-  }
-  const Scene shim = load_pbrt(path);
+  const auto direct = std::make_unique<Scene>(load_scene(path));
+  const Scene imported = load_pbrt(path);
   EXPECT_EQ(direct->format, "pbrt-v4");
-  ASSERT_EQ(direct->shapes.size(), shim.shapes.size());
-  EXPECT_EQ(direct->materials.size(), shim.materials.size());
-  for (size_t i = 0; i < shim.shapes.size(); ++i) {
+  ASSERT_EQ(direct->shapes.size(), imported.shapes.size());
+  EXPECT_EQ(direct->materials.size(), imported.materials.size());
+  for (size_t i = 0; i < imported.shapes.size(); ++i) {
     const auto* a = std::get_if<TriangleMeshShape>(&direct->shapes[i].geometry);
-    const auto* b = std::get_if<TriangleMeshShape>(&shim.shapes[i].geometry);
+    const auto* b = std::get_if<TriangleMeshShape>(&imported.shapes[i].geometry);
     ASSERT_TRUE(a && b);
     EXPECT_EQ(a->positions, b->positions) << "shape " << i;
     EXPECT_EQ(a->triangles, b->triangles) << "shape " << i;
@@ -261,12 +255,7 @@ AttributeBegin
   Shape "sphere" "float radius" 0.7
 AttributeEnd
 )");
-  std::unique_ptr<Scene> scene;
-  try {
-    scene = pbrt_scene(inst);
-  } catch (const InputError& e) {
-    GTEST_SKIP() << "the loader does not read instances yet: " << e.what();
-  }
+  std::unique_ptr<Scene> scene = pbrt_scene(inst);
   const test::Rendered a = test::render(std::move(scene), "path", 4);
   const test::Rendered b = test::render(pbrt_scene(copies), "path", 4);
   test::expect_agreement(b.film(), a.film(), "instances vs copies");

@@ -27,32 +27,8 @@ inline std::string write_pbrt(const std::string& name, const std::string& text) 
   return p.string();
 }
 
-// Until the loader reads `ply` shapes (another part of issue 14), the in-memory meshes of the
-// import are written inline as `mesh` shapes — the same Scene: the loader turns both into the
-// same TriangleMeshShape with the same transform. Shapes inside "objects" too.
-inline void inline_meshes(scene_json::Json& shapes, const MeshTable& meshes) {
-  for (auto& s : shapes) {
-    if (s.value("type", "") != "ply") continue;
-    const auto it = meshes.find(s["file"].get<std::string>());
-    if (it == meshes.end()) continue;
-    const TriangleMeshShape& m = it->second;
-    scene_json::Json mesh = {{"type", "mesh"}};
-    for (const Vec3& p : m.positions) mesh["positions"].push_back({p.x, p.y, p.z});
-    for (const glm::ivec3& t : m.triangles) mesh["indices"].push_back({t.x, t.y, t.z});
-    for (const Vec3& n : m.normals) mesh["normals"].push_back({n.x, n.y, n.z});
-    for (const Vec2& uv : m.uvs) mesh["uvs"].push_back({uv.x, uv.y});
-    mesh["material"] = s["material"];
-    if (s.contains("transform")) mesh["transform"] = s["transform"];
-    s = mesh;
-  }
-}
-
-inline Scene load_imported(ImportedScene imported, const std::string& path) {
-  if (imported.document.contains("shapes"))
-    inline_meshes(imported.document["shapes"], imported.meshes);
-  if (imported.document.contains("objects"))
-    for (auto& [name, shapes] : imported.document["objects"].items())
-      inline_meshes(shapes, imported.meshes);
+// The import as load_scene() makes it: the document with its in-memory meshes.
+inline Scene load_imported(const ImportedScene& imported, const std::string& path) {
   return load_scene_document(imported.document, path, &imported.meshes);
 }
 

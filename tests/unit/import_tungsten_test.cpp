@@ -277,14 +277,7 @@ TEST(ImportTungsten, Wo3MeshLoadsThroughThePlyShape) {
   const ImportedScene s = import_tungsten_text(tungsten_scene(
       R"([{"type": "mesh", "file": "tri.wo3", "smooth": true, "emission": 2,
            "transform": {"position": [0, 0, 1], "scale": [2, 1, 1]}}])"));
-  Scene scene;
-  try {
-    scene = load_scene_document(s.document, "s.json", &s.meshes);
-  } catch (const InputError& e) {
-    if (std::string(e.what()).find("'ply'") != std::string::npos)
-      GTEST_SKIP() << "this build has no ply shape yet: " << e.what();
-    throw;
-  }
+  const Scene scene = load_scene_document(s.document, "s.json", &s.meshes);
   ASSERT_EQ(scene.shapes.size(), 1u);
   const auto& tri = std::get<TriangleMeshShape>(scene.shapes[0].geometry);
   ASSERT_EQ(tri.positions.size(), 3u);

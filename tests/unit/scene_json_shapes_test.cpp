@@ -22,7 +22,7 @@ Vec3 face_normal(const TriangleMeshShape& m, int t) {
 TEST(SceneJsonShapes, TypeAndKeys) {
   EXPECT_EQ(error_of(with_shape(R"({"type": "sphre", "material": "white"})")),
             "scene.json: /shapes/0/type: unknown shape type 'sphre'; did you mean 'sphere'? valid "
-            "shape types: sphere, quad, polygon, mesh, obj, ply, gltf");
+            "shape types: sphere, quad, polygon, mesh, obj, ply, gltf, instance");
   EXPECT_EQ(error_of(with_shape(
                 R"({"type": "sphere", "radius": 1, "vertices": [], "material": "white"})")),
             "scene.json: /shapes/0/vertices: unknown key; valid keys: type, center, radius, "

@@ -91,8 +91,13 @@ TriangleMeshShape read_ply_shape(const Node& shape) {
   const std::string path = resolve_path(shape.context(), name);
   TriangleMeshShape mesh;
   const MeshTable* table = shape.context().meshes;
-  if (const auto it = table ? table->find(path) : MeshTable::const_iterator{};
-      table && it != table->end()) {
+  // An importer's key is the name as it wrote it (absolute) or its normalised form.
+  const auto in_table = [&](const std::string& key) {
+    return table ? table->find(key) : MeshTable::const_iterator{};
+  };
+  auto it = in_table(name);
+  if (table && it == table->end()) it = in_table(path);
+  if (table && it != table->end()) {
     mesh = it->second;
   } else {
     std::error_code ec;

@@ -1,4 +1,4 @@
-// The `ply` and `gltf` shapes of DESIGN.md section 6 (docs/import/ply_gltf.md). Private to
+// The `ply` and `gltf` shapes of DESIGN.md section 6 (docs/IMPORT.md). Private to
 // scene/: called by read_shapes (scene_json_shapes.cpp).
 #pragma once
 

@@ -19,6 +19,10 @@ namespace {
 
 const std::vector<std::string> kShapeTypes = {"sphere", "quad", "polygon", "mesh",
                                               "obj",    "ply",  "gltf"};
+// The types a "shapes" entry may have: the shape types, and instances of objects
+// (scene_json_instances.cpp; not inside objects).
+const std::vector<std::string> kShapeEntryTypes = {"sphere", "quad", "polygon", "mesh",
+                                                   "obj",    "ply",  "gltf",    "instance"};
 
 std::vector<std::string> shape_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
@@ -305,12 +309,13 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
     const Node shape = node.at(i);
     if (!shape.json().is_object()) shape.fail_expected("a shape: an object with a \"type\"");
     if (!shape.has("type"))
-      shape.fail(fmt::format("missing required key 'type'; valid types: {}", join(kShapeTypes)));
-    if (shape.child("type").json() == "instance") {  // scene_json_instances.cpp
+      shape.fail(
+          fmt::format("missing required key 'type'; valid types: {}", join(kShapeEntryTypes)));
+    const std::string type = shape.child("type").choice(kShapeEntryTypes, "shape type");
+    if (type == "instance") {  // scene_json_instances.cpp
       read_instance(shape, scene);
       continue;
     }
-    const std::string type = shape.child("type").choice(kShapeTypes, "shape type");
     shape.check_keys(shape_keys(type));
     const std::optional<Transform> transform =
         shape.has("transform") ? std::optional(read_transform(shape.child("transform")))

@@ -144,7 +144,7 @@ void add_primitive(Walk& w, int mesh_index, int p, const Mat4& world) {
 }
 
 // KHR_lights_punctual (Khronos extension specification): lights shine along the node's -Z;
-// colour x intensity is passed through as candela's intensity (docs/import/ply_gltf.md).
+// colour x intensity is passed through as candela's intensity (docs/IMPORT.md).
 void add_light(Walk& w, int index, const Mat4& world) {
   const std::string where = fmt::format("/extensions/KHR_lights_punctual/lights/{}", index);
   if (index < 0 || index >= static_cast<int>(w.model.lights.size()))

@@ -1,7 +1,7 @@
 // glTF 2.0 files (.gltf with .bin files or data URIs, and .glb), read with tinygltf 2.7 (Debian's
 // libtinygltf-dev, built with stb_image): the default scene's node hierarchy, each mesh
 // primitive as a triangle mesh, PBR metallic-roughness materials, KHR_lights_punctual lights
-// and the first camera (docs/import/ply_gltf.md has the table of what maps how).
+// and the first camera (docs/IMPORT.md has the table of what maps how).
 //
 // glTF's conventions are candela's (glTF 2.0 specification, section 3.4 "Coordinate System and
 // Units"): right-handed, +Y up, metres, counter-clockwise front faces; a node whose global

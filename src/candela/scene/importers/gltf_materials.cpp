@@ -1,4 +1,4 @@
-// glTF materials -> candela materials (gltf_parts.h). The mapping (docs/import/ply_gltf.md):
+// glTF materials -> candela materials (gltf_parts.h). The mapping (docs/IMPORT.md):
 //   pbrMetallicRoughness (glTF 2.0 specification, section 3.9.2 and Appendix B) -> `rough`:
 //     base = baseColorFactor.rgb (x baseColorTexture, baked into the image), roughness =
 //     roughnessFactor, metallic = metallicFactor; candela's `rough` is that BRDF (scene.h);

@@ -1,7 +1,7 @@
 // Mitsuba 3 XML scenes -> candela's format (DESIGN.md section 6). The walk follows Mitsuba 3's
 // own parser (src/core/parser.cpp): <default> parameters and $name substitution (command-line
 // -D overrides do not exist here), <include>, ids and <ref>, version < 2.0 names upgraded from
-// camelCase. The parts are in importers/mitsuba/; docs/import/mitsuba.md lists what is
+// camelCase. The parts are in importers/mitsuba/; docs/IMPORT.md lists what is
 // supported, mapped approximately (with a note) or refused.
 #include "candela/scene/importers/mitsuba_importer.h"
 

@@ -1,4 +1,4 @@
-// pbrt-v4 scene files -> candela's format (DESIGN.md section 6; docs/import/pbrt.md lists what is
+// pbrt-v4 scene files -> candela's format (DESIGN.md section 6; docs/IMPORT.md lists what is
 // supported, mapped approximately or refused). The work is in importers/pbrt/: tokenizer.cpp
 // (tokens), params.cpp (parameter lists), directives.cpp (the directive loop and the graphics
 // state), camera.cpp, shapes.cpp, lights.cpp, materials.cpp, textures.cpp and spectra.cpp.

@@ -4,7 +4,7 @@
 // The top level (src/core/io/Scene.cpp, Scene::fromJson): "media", "bsdfs" (named, referred to
 // by name from primitives, or given inline), "primitives", "camera", "integrator", "renderer".
 // The parts live in importers/tungsten/: transforms, BSDFs and textures, primitives, .wo3
-// meshes, camera and settings. docs/import/tungsten.md lists what is supported, mapped
+// meshes, camera and settings. docs/IMPORT.md lists what is supported, mapped
 // approximately (each such construct is an import note) or refused (an InputError
 // "file: /json/pointer: ...").
 #include "candela/scene/importers/tungsten_importer.h"

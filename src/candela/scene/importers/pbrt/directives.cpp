@@ -8,6 +8,7 @@
 #include "candela/core/error.h"
 #include "candela/scene/importers/pbrt/context.h"
 #include "candela/scene/importers/pbrt/transforms.h"
+#include "candela/scene/transform.h"
 
 namespace candela::pbrt {
 
@@ -95,10 +96,10 @@ void handle(Context& ctx, const Token& tok) {
     gs.ctm = Mat4(1.0);
   } else if (d == "Translate") {
     const std::vector<double> v = numbers(ctx, d, 3);
-    gs.ctm = gs.ctm * translate_matrix(Vec3(v[0], v[1], v[2]));
+    gs.ctm = gs.ctm * translation_matrix(Vec3(v[0], v[1], v[2]));
   } else if (d == "Scale") {
     const std::vector<double> v = numbers(ctx, d, 3);
-    gs.ctm = gs.ctm * scale_matrix3(Vec3(v[0], v[1], v[2]));
+    gs.ctm = gs.ctm * scale_matrix(Vec3(v[0], v[1], v[2]));
   } else if (d == "Rotate") {
     const std::vector<double> v = numbers(ctx, d, 4);
     if (v[1] == 0 && v[2] == 0 && v[3] == 0)

@@ -4,20 +4,6 @@
 
 namespace candela::pbrt {
 
-Mat4 translate_matrix(const Vec3& d) {
-  Mat4 m(1.0);
-  m[3] = Vec4(d, 1.0);
-  return m;
-}
-
-Mat4 scale_matrix3(const Vec3& s) {
-  Mat4 m(1.0);
-  m[0][0] = s.x;
-  m[1][1] = s.y;
-  m[2][2] = s.z;
-  return m;
-}
-
 Mat4 rotate_matrix(double degrees, const Vec3& axis) {
   const Vec3 a = glm::normalize(axis);
   const double theta = degrees * kPi / 180.0;

@@ -8,8 +8,7 @@
 
 namespace candela::pbrt {
 
-Mat4 translate_matrix(const Vec3& d);
-Mat4 scale_matrix3(const Vec3& s);
+// Translate and Scale are scene/transform.h's translation_matrix and scale_matrix.
 // pbrt-v4 Rotate(theta, axis): right-handed rotation by `degrees` about the normalised axis
 // (Rodrigues' formula, transform.cpp Rotate(sinTheta, cosTheta, axis)).
 Mat4 rotate_matrix(double degrees, const Vec3& axis);

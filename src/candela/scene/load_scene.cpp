@@ -71,12 +71,16 @@ ImportedScene import_scene(const std::string& path) {
 
 Scene load_scene(const std::string& path) {
   const std::string ext = lower_extension(path);
-  if (ext != ".pbrt" && ext != ".xml") {
-    const std::string text = read_scene_text(path);
-    const scene_json::Json document = scene_json::parse_json(text, path);
+  ImportedScene imported;
+  if (ext == ".pbrt") {
+    imported = import_pbrt(path);
+  } else if (ext == ".xml") {
+    imported = import_mitsuba(path);
+  } else {
+    const scene_json::Json document = scene_json::parse_json(read_scene_text(path), path);
     if (!is_tungsten_document(document)) return load_scene_document(document, path, nullptr);
+    imported = import_tungsten(document, path);
   }
-  const ImportedScene imported = import_scene(path);
   Scene scene = load_scene_document(imported.document, path, &imported.meshes);
   scene.format = imported.format;
   scene.import_notes = imported.notes;

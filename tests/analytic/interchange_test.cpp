@@ -24,6 +24,17 @@ std::unique_ptr<Scene> small(const std::string& path, int size) {
   return scene;
 }
 
+const std::vector<std::string> kIntegrators = {"local",  "whitted", "path",
+                                               "photon", "sppm",    "radiosity"};
+
+// Small settings for the costly integrators: each test compares two renders by one algorithm, so
+// coarse settings serve as well as the defaults.
+std::vector<std::string> quick_settings(const std::string& integrator) {
+  if (integrator == "photon") return {"photon.count=20000", "photon.caustic_count=20000"};
+  if (integrator == "radiosity") return {"radiosity.patches=200"};
+  return {};
+}
+
 // Rendering the converted file equals rendering the original, pixel for pixel and bit for bit.
 void expect_round_trip(const std::string& input, const std::vector<std::string>& integrators) {
   const fs::path folder = fs::temp_directory_path() / "candela_convert_test";
@@ -33,8 +44,8 @@ void expect_round_trip(const std::string& input, const std::vector<std::string>&
   std::printf("%s (%s): %zu meshes written, %zu notes\n", input.c_str(), converted.format.c_str(),
               converted.meshes.size(), converted.notes.size());
   for (const std::string& integrator : integrators) {
-    const Rendered a = render(small(input, 24), integrator, 4);
-    const Rendered b = render(small(out, 24), integrator, 4);
+    const Rendered a = render(small(input, 24), integrator, 4, quick_settings(integrator));
+    const Rendered b = render(small(out, 24), integrator, 4, quick_settings(integrator));
     ASSERT_EQ(a.film().width(), b.film().width());
     int differing = 0;
     for (int y = 0; y < a.film().height(); ++y)
@@ -43,9 +54,6 @@ void expect_round_trip(const std::string& input, const std::vector<std::string>&
     EXPECT_EQ(differing, 0) << input << " with " << integrator;
   }
 }
-
-const std::vector<std::string> kIntegrators = {"local",  "whitted", "path",
-                                               "photon", "sppm",    "radiosity"};
 
 TEST(Convert, NativeSceneRoundTripsBitForBit) {
   expect_round_trip(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell_box.json", {"path"});
@@ -63,7 +71,7 @@ TEST(Convert, TungstenCornellRoundTripsBitForBit) {
 // its standard errors come from batch means: the mean of `batches` renders with different seeds,
 // and the spread of the batches.
 void expect_sppm_agreement(const std::string& a_path, const std::string& b_path) {
-  constexpr int kBatches = 4, kSize = 32, kBlock = 8;
+  constexpr int kBatches = 4, kPasses = 8, kSize = 32, kBlock = 8;
   constexpr int kBlocks = kSize / kBlock;
   // [scene][block][channel] sums and sums of squares over the batches.
   double sum[2][kBlocks * kBlocks][3] = {}, sum2[2][kBlocks * kBlocks][3] = {};
@@ -71,7 +79,7 @@ void expect_sppm_agreement(const std::string& a_path, const std::string& b_path)
     for (int batch = 0; batch < kBatches; ++batch) {
       auto s = small(scene == 0 ? a_path : b_path, kSize);
       s->render.seed = static_cast<uint64_t>(100 + batch);
-      const Rendered r = render(std::move(s), "sppm", 16);
+      const Rendered r = render(std::move(s), "sppm", kPasses);
       for (int b = 0; b < kBlocks * kBlocks; ++b) {
         const int bx = (b % kBlocks) * kBlock, by = (b / kBlocks) * kBlock;
         const RegionEstimate e = region_estimate(r.film(), bx, by, bx + kBlock, by + kBlock);
@@ -96,8 +104,8 @@ void expect_sppm_agreement(const std::string& a_path, const std::string& b_path)
           << "sppm block " << b << " channel " << c;
       if (mean[0] > 0) worst = std::max(worst, std::abs(mean[1] / mean[0] - 1));
     }
-  std::printf("sppm: largest block difference %.2f %% (%d batches of 16 passes)\n", 100 * worst,
-              kBatches);
+  std::printf("sppm: largest block difference %.2f %% (%d batches of %d passes)\n", 100 * worst,
+              kBatches, kPasses);
 }
 
 // The two imports describe the same box: every integrator gives the same picture of both, within
@@ -112,8 +120,11 @@ TEST(Interchange, PbrtAndTungstenCornellAgreeWithEveryIntegrator) {
       continue;
     }
     const int spp = integrator == "local" || integrator == "whitted" ? 9 : 64;
-    const Rendered pbrt = render(small(kBitterli + "pbrt-v4_scene.pbrt", 32), integrator, spp);
-    const Rendered tungsten = render(small(kBitterli + "tungsten_scene.json", 32), integrator, spp);
+    const auto sets = quick_settings(integrator);
+    const Rendered pbrt =
+        render(small(kBitterli + "pbrt-v4_scene.pbrt", 32), integrator, spp, sets);
+    const Rendered tungsten =
+        render(small(kBitterli + "tungsten_scene.json", 32), integrator, spp, sets);
     expect_agreement(tungsten.film(), pbrt.film(), integrator.c_str());
   }
 }

@@ -8,4 +8,8 @@ cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANDELA_SA
 cmake --build build-asan
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit
+# Left out here (they run in scripts/test.sh): the renders of whole imported Cornell boxes against
+# references and against each other, which exercise the integrators (already covered here) for
+# tens of seconds each under ASan; the importers' parsing is covered by their small tests.
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit \
+  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell)'

@@ -44,6 +44,7 @@ struct CompareOptions {
   int threads = 0;
   std::string output_dir;
   std::vector<std::string> lpe;  // --lpe EXPR (repeatable): one report per expression
+  std::string against;           // a second scene: each integrator compared across the two
 };
 void add_compare_command(CLI::App& app, CompareOptions& options);
 // Exit status 0 if every pair agrees, 2 if some pair differs.

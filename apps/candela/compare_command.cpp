@@ -26,7 +26,8 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "render a scene with several integrators and compare the images");
   cmd->add_option("scene", o.scene, "scene file")->required();
-  cmd->add_option("-i,--integrators", o.integrators, "integrators, comma-separated (at least 2)")
+  cmd->add_option("-i,--integrators", o.integrators,
+                  "integrators, comma-separated (at least 2, or 1 with --against)")
       ->delimiter(',')
       ->required();
   cmd->add_option("--spp", o.spp, "samples per pixel for every integrator")
@@ -37,6 +38,9 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)");
   cmd->add_option("-o,--output-dir", o.output_dir,
                   "folder for the difference images (default: the current folder)");
+  cmd->add_option("--against", o.against,
+                  "a second scene file (any format, e.g. the same scene from another renderer): "
+                  "each integrator renders both and the two images are compared");
   cmd->add_option("--lpe", o.lpe,
                   "light path expression (repeatable): one report per expression, each "
                   "integrator that supports expressions rendering only the matching paths "
@@ -45,15 +49,21 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
 
 namespace {
 
-// Renders every scene, prints the table of means and every pair; true if all pairs agree.
-// `whole[i]`: scene i renders all its paths although the report is for an expression.
-// Difference images are named diff_A_vs_B<suffix>.png.
+// Renders every scene, prints the table of means and every pair (or only `pairs` when given);
+// true if all pairs agree. `whole[i]`: scene i renders all its paths although the report is for
+// an expression. Difference images are named diff_A_vs_B<suffix>.png.
 bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& labels,
             const std::vector<bool>& whole, const std::filesystem::path& dir,
-            const std::string& suffix) {
+            const std::string& suffix, std::vector<std::pair<size_t, size_t>> pairs = {}) {
+  if (pairs.empty())
+    for (size_t i = 0; i < scenes.size(); ++i)
+      for (size_t j = i + 1; j < scenes.size(); ++j) pairs.emplace_back(i, j);
   std::vector<RenderResult> results;
-  std::printf("%-10s %8s %12s  %-38s %s\n", "integrator", "spp", "render s", "image mean (R, G, B)",
-              "standard error");
+  size_t width = 10;  // the label column
+  for (const std::string& l : labels) width = std::max(width, l.size() + 1);
+  std::printf("%s", fmt::format("{:<{}} {:>8} {:>12}  {:<38} {}\n", "integrator", width, "spp",
+                                "render s", "image mean (R, G, B)", "standard error")
+                        .c_str());
   for (const Scene& s : scenes) {
     RenderControl control;
     results.push_back(render_scene(s, control));
@@ -61,9 +71,9 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
         region_stats(*results.back().film, 0, 0, s.camera.width, s.camera.height);
     std::printf(
         "%s\n",
-        fmt::format("{:<10} {:>8} {:>12.3f}  ({:.6g}, {:.6g}, {:.6g}){:<8} ({:.2g}, {:.2g}, "
+        fmt::format("{:<{}} {:>8} {:>12.3f}  ({:.6g}, {:.6g}, {:.6g}){:<8} ({:.2g}, {:.2g}, "
                     "{:.2g})",
-                    labels[results.size() - 1] + (whole[results.size() - 1] ? "*" : ""),
+                    labels[results.size() - 1] + (whole[results.size() - 1] ? "*" : ""), width,
                     results.back().spp, results.back().render_s, st.mean.r, st.mean.g, st.mean.b,
                     "", st.standard_error.r, st.standard_error.g, st.standard_error.b)
             .c_str());
@@ -78,28 +88,27 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
   std::printf(
       "\npair                     relative difference of means (R, G, B)  blocks outside "
       "(of 64)  worst block  verdict\n");
-  for (size_t i = 0; i < results.size(); ++i)
-    for (size_t j = i + 1; j < results.size(); ++j) {
-      const FilmComparison c = compare_films(*results[i].film, *results[j].film);
-      all_agree = all_agree && c.agree();
-      const std::string pair = labels[i] + " vs " + labels[j];
-      std::string file = fmt::format("diff_{}_vs_{}{}.png", labels[i], labels[j], suffix);
-      std::replace(file.begin(), file.end(), '#', '_');
-      const std::string image = (dir / file).string();
-      WriteOptions wo;
-      wo.srgb = false;
-      write_image(image, difference_image(*results[i].film, *results[j].film), wo);
-      std::printf(
-          "%s\n",
-          fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
-                      "{}",
-                      pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
-                      100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
-                      c.worst_block_y, c.worst_block_ratio,
-                      c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)"))
-              .c_str());
-      std::printf("  difference image: %s\n", image.c_str());
-    }
+  for (const auto& [i, j] : pairs) {
+    const FilmComparison c = compare_films(*results[i].film, *results[j].film);
+    all_agree = all_agree && c.agree();
+    const std::string pair = labels[i] + " vs " + labels[j];
+    std::string file = fmt::format("diff_{}_vs_{}{}.png", labels[i], labels[j], suffix);
+    std::replace(file.begin(), file.end(), '#', '_');
+    const std::string image = (dir / file).string();
+    WriteOptions wo;
+    wo.srgb = false;
+    write_image(image, difference_image(*results[i].film, *results[j].film), wo);
+    std::printf(
+        "%s\n",
+        fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
+                    "{}",
+                    pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
+                    100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
+                    c.worst_block_y, c.worst_block_ratio,
+                    c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)"))
+            .c_str());
+    std::printf("  difference image: %s\n", image.c_str());
+  }
   if (std::find(whole.begin(), whole.end(), true) != whole.end())
     std::printf("* does not support light path expressions: its whole image is compared\n");
   return all_agree;
@@ -107,15 +116,64 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
 
 }  // namespace
 
-int run_compare(const CompareOptions& o) {
-  if (o.integrators.size() < 2)
-    throw InputError("compare: -i needs at least two integrators, e.g. -i path,radiosity");
-  set_log_level(LogLevel::kWarning);
-  Scene scene = load_scene(o.scene);
+namespace {
+
+Scene load_for_compare(const std::string& path, const CompareOptions& o) {
+  Scene scene = load_scene(path);
   validate_integrator_settings(scene);
   if (o.spp) scene.render.spp = *o.spp;
   if (o.time_s) scene.render.time_budget_s = *o.time_s;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
+  return scene;
+}
+
+// --against: every integrator renders both scenes; the report compares each integrator's two
+// images (labels INTEGRATOR.STEM).
+int compare_two_scenes(const CompareOptions& o) {
+  if (!o.lpe.empty()) throw InputError("compare: --against and --lpe cannot be combined");
+  const Scene a = load_for_compare(o.scene, o), b = load_for_compare(o.against, o);
+  if (a.camera.width != b.camera.width || a.camera.height != b.camera.height)
+    throw InputError(fmt::format(
+        "compare: {} renders {}x{} and {} renders {}x{}: the images must "
+        "have the same size",
+        o.scene, a.camera.width, a.camera.height, o.against, b.camera.width, b.camera.height));
+  std::vector<Scene> scenes;
+  std::vector<std::string> labels;
+  std::vector<std::pair<size_t, size_t>> pairs;
+  for (const std::string& name : o.integrators) {
+    for (const Scene* base : {&a, &b}) {
+      Scene s = *base;
+      s.render.integrator = name;
+      s.render.integrator_pointer.clear();
+      resolve_integrator(s);  // an unknown name fails before any work
+      scenes.push_back(std::move(s));
+      labels.push_back(
+          fmt::format("{}.{}", name, std::filesystem::path(base->path).stem().string()));
+    }
+    pairs.emplace_back(scenes.size() - 2, scenes.size() - 1);
+  }
+  const std::filesystem::path dir = o.output_dir.empty() ? "." : o.output_dir;
+  std::filesystem::create_directories(dir);
+  ThreadLimit limit(o.threads);
+  const bool all_agree =
+      report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, "", pairs);
+  std::printf(
+      "\nAgreement: |a - b| <= 1 %% of b + 5 standard errors for the image mean, and 3 %% + 5 "
+      "standard errors for each of 8x8 blocks; 'worst block' is the largest difference over its "
+      "bound.\n");
+  return all_agree ? 0 : 2;
+}
+
+}  // namespace
+
+int run_compare(const CompareOptions& o) {
+  set_log_level(LogLevel::kWarning);
+  if (!o.against.empty()) return compare_two_scenes(o);
+  if (o.integrators.size() < 2)
+    throw InputError(
+        "compare: -i needs at least two integrators, e.g. -i path,radiosity (or --against "
+        "OTHER_SCENE to compare two scenes with each integrator)");
+  Scene scene = load_for_compare(o.scene, o);
   std::vector<Scene> scenes;
   std::vector<std::string> labels;  // the integrator, with #k if it is named more than once
   for (size_t i = 0; i < o.integrators.size(); ++i) {

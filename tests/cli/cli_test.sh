@@ -163,6 +163,14 @@ case $name in
     [ "$?" = 2 ] || fail "path vs local: expected exit 2: $(cat "$dir/out.txt")"
     grep -q "DIFFER" "$dir/out.txt" || fail "no DIFFER: $(cat "$dir/out.txt")"
     expect_error 1 "unknown integrator 'pth'" -- compare "$dir/s.json" -i path,pth -o "$dir/cmp" ;;
+  compare_against_two_scenes)
+    # --against: Bitterli's Cornell box from pbrt-v4 and from Tungsten, each integrator rendering
+    # both (exit 0, one AGREE per integrator, a difference image each); with --lpe an error.
+    bitterli="$(dirname "$0")/../../../shared/verify/cornell/bitterli_cc0"
+    "$bin" compare "$bitterli/pbrt-v4_scene.pbrt" --against "$bitterli/tungsten_scene.json" -i local,path --spp 4 -o "$dir/cmp" > "$dir/out.txt" 2>&1 || fail "status $?: $(cat "$dir/out.txt")"
+    [ "$(grep -c "AGREE" "$dir/out.txt")" = 2 ] || fail "expected 2 AGREE: $(cat "$dir/out.txt")"
+    [ -s "$dir/cmp/diff_path.pbrt-v4_scene_vs_path.tungsten_scene.png" ] || fail "no difference image: $(ls "$dir/cmp")"
+    expect_error 1 "--against and --lpe cannot be combined" -- compare "$bitterli/pbrt-v4_scene.pbrt" --against "$bitterli/tungsten_scene.json" -i path --lpe "L D E" -o "$dir/cmp" ;;
   compare_lpe_reports_per_expression)
     # --lpe: one report per expression. path and whitted agree on L D E (both render only those
     # paths); whitted has no L D D+ E (its ray tree lights by shadow rays only), path does, so

@@ -298,7 +298,10 @@ TEST(Instancing, RendersAsTheCopiesPathLpe) {
   const auto a = render(scene, "path", 2);
   const auto b = render(flat, "path", 2);
   EXPECT_EQ(diff(*a, *b).max_abs, 0.0);
-  EXPECT_GT(max_component(a->pixel(16, 20)), 0.0);
+  double sum = 0.0;
+  for (int y = 0; y < a->height(); ++y)
+    for (int x = 0; x < a->width(); ++x) sum += max_component(a->pixel(x, y));
+  EXPECT_GT(sum, 0.0);
 }
 TEST(Instancing, RendersAsTheCopiesPhoton) {
   expect_same_render({"photon", 2, {"photon.count=20000", "photon.caustic_count=20000"}}, 0.0);

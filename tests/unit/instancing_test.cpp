@@ -288,6 +288,19 @@ TEST(Instancing, RendersAsTheCopiesLocal) {
 TEST(Instancing, RendersAsTheCopiesWhitted) {
   expect_same_render({"whitted", 1, {}}, 0.0);
 }
+TEST(Instancing, WhittedExplainsInstancedHits) {
+  Scene scene = load(scene_json(true));
+  scene.render.integrator = "whitted";
+  RenderControl control;
+  control.spp = 1;
+  const RenderResult result = render_scene(scene, control);
+  bool found = false;
+  for (int y = 0; y < 32 && !found; ++y)
+    for (int x = 0; x < 32 && !found; ++x)
+      found =
+          result.prepared->explain_pixel(x, y)->text.find("/objects/prism/") != std::string::npos;
+  EXPECT_TRUE(found);
+}
 TEST(Instancing, RendersAsTheCopiesPath) {
   expect_same_render({"path", 4, {}}, 0.0);
 }

@@ -133,7 +133,8 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->hit = true;
     node->point = hit->p;
     node->shape = hit->shape;
-    const Shape& shape = hit_shape(*scene_, *hit);  // an instanced shape: "instance /shapes/3 ..."
+    // On an instance: the instance's pointer, then the shape's (/shapes/3 /objects/a/1).
+    const Shape& shape = hit_shape(*scene_, *hit);
     node->shape_label = fmt::format(
         "{} {}", shape.type,
         hit->instance < 0 ? shape.pointer

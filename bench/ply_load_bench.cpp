@@ -1,5 +1,5 @@
 // Loading a 1M-triangle binary PLY (issue 14: "a 1M-triangle PLY loads in under 2 s"): a grid of
-// 709 x 709 vertices with normals and uvs (1,002,528 triangles, 502,681 vertices, 36 MB), written
+// 709 x 709 vertices with normals and uvs (1,002,528 triangles, 502,681 vertices, 29 MB), written
 // once with write_ply (scene/importers/ply_writer.h) to the temp folder.
 //   PlyRead1M   read_ply alone; counters: assimp_s (assimp's ReadFileFromMemory, the library's own
 //               time), candela_s (reading the file, checking its size, converting the aiMesh).

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
 # Builds the library and the unit tests with AddressSanitizer + UndefinedBehaviorSanitizer
-# (Debug, -O1) into build-asan/ and runs them.
+# into build-asan/ and runs them: the library at -O1 with line tables (-g1: stack traces keep file
+# and line), the test sources at -O0 (tests/CMakeLists.txt); only the executables of `ctest -L unit`
+# are built (target candela_unit_tests), not the CLI, the OpenGL tests or the benchmarks.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANDELA_SANITIZE=ON \
-  -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g"
-cmake --build build-asan
+  -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1"
+cmake --build build-asan --target candela_unit_tests
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Left out here (they run in scripts/test.sh): the renders of whole imported Cornell boxes against

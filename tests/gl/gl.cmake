@@ -6,6 +6,7 @@
 function(candela_add_gl_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE candela GTest::gtest GTest::gtest_main OpenGL::OpenGL)
+  target_compile_options(${name} PRIVATE ${CANDELA_TEST_OPT})
   target_compile_definitions(${name} PRIVATE CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS gl ENVIRONMENT "DISPLAY=")

@@ -7,6 +7,7 @@ if(TARGET OpenGL::OpenGL)
   add_executable(instancing_gl_test ${CMAKE_CURRENT_LIST_DIR}/instancing_test.cpp)
   target_link_libraries(instancing_gl_test PRIVATE candela GTest::gtest GTest::gtest_main
                         OpenGL::OpenGL)
+  target_compile_options(instancing_gl_test PRIVATE ${CANDELA_TEST_OPT})
   target_compile_definitions(instancing_gl_test PRIVATE CANDELA_INSTANCING_GL=1
                              CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(instancing_gl_test WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "candela/gl/viewer/viewer.h"
+#include "candela/scene/scene.h"
 
 namespace candela::cli {
 
@@ -30,7 +31,11 @@ struct RenderOptions {
   bool quiet = false;
   std::vector<int> ray_tree;  // X, Y
   std::string ray_tree_json;
+  std::vector<int> resolution;  // WIDTH, HEIGHT (overrides the camera's)
 };
+
+// --resolution W,H: sets the camera's image size (each 1 to 65536), else an InputError.
+void apply_resolution(Scene& scene, const std::vector<int>& resolution);
 
 void add_render_command(CLI::App& app, RenderOptions& options);
 int run_render(const RenderOptions& options);
@@ -45,7 +50,13 @@ struct CompareOptions {
   std::string output_dir;
   std::vector<std::string> lpe;  // --lpe EXPR (repeatable): one report per expression
   std::string against;           // a second scene: each integrator compared across the two
+  std::string reference;         // a reference image: each integrator compared with it
+  std::vector<int> resolution;   // WIDTH, HEIGHT (overrides the camera's)
 };
+// --reference: each integrator's render against the image (compare_reference.cpp).
+int compare_with_reference(const CompareOptions& options);
+// The scene of `compare`, with --spp, --time, --set and --resolution applied.
+Scene load_for_compare(const std::string& path, const CompareOptions& options);
 void add_compare_command(CLI::App& app, CompareOptions& options);
 // Exit status 0 if every pair agrees, 2 if some pair differs.
 int run_compare(const CompareOptions& options);

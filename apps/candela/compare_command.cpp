@@ -41,6 +41,14 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   cmd->add_option("--against", o.against,
                   "a second scene file (any format, e.g. the same scene from another renderer): "
                   "each integrator renders both and the two images are compared");
+  cmd->add_option("--reference", o.reference,
+                  "a reference image (EXR, PFM or HDR of linear radiance, e.g. a long path render "
+                  "or another renderer's): each integrator's render is compared with it, "
+                  "box-downsampled to the render's size");
+  cmd->add_option("--resolution", o.resolution,
+                  "image size WIDTH,HEIGHT (overrides the camera's resolution)")
+      ->delimiter(',')
+      ->expected(2);
   cmd->add_option("--lpe", o.lpe,
                   "light path expression (repeatable): one report per expression, each "
                   "integrator that supports expressions rendering only the matching paths "
@@ -116,16 +124,17 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
 
 }  // namespace
 
-namespace {
-
 Scene load_for_compare(const std::string& path, const CompareOptions& o) {
   Scene scene = load_scene(path);
   validate_integrator_settings(scene);
   if (o.spp) scene.render.spp = *o.spp;
   if (o.time_s) scene.render.time_budget_s = *o.time_s;
   for (const std::string& s : o.set) apply_setting_override(scene, s);
+  apply_resolution(scene, o.resolution);
   return scene;
 }
+
+namespace {
 
 // --against: every integrator renders both scenes; the report compares each integrator's two
 // images (labels INTEGRATOR.STEM).
@@ -168,6 +177,9 @@ int compare_two_scenes(const CompareOptions& o) {
 
 int run_compare(const CompareOptions& o) {
   set_log_level(LogLevel::kWarning);
+  if (!o.reference.empty() && !o.against.empty())
+    throw InputError("compare: --reference and --against cannot be combined");
+  if (!o.reference.empty()) return compare_with_reference(o);
   if (!o.against.empty()) return compare_two_scenes(o);
   if (o.integrators.size() < 2)
     throw InputError(

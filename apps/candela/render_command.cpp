@@ -62,9 +62,24 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
                   "radiosity: also write the patches with their radiosity as vertex colours (PLY)");
   cmd->add_flag("--gl-per-pixel", o.gl_per_pixel,
                 "gl: evaluate the OpenGL equation per fragment in GLSL (gl.per_pixel=true)");
+  cmd->add_option("--resolution", o.resolution,
+                  "image size WIDTH,HEIGHT (overrides the camera's resolution)")
+      ->delimiter(',')
+      ->expected(2);
   cmd->add_option("--resume", o.resume,
                   "continue the render saved in this checkpoint (written as OUTPUT.ckpt when a "
                   "render is interrupted or runs out of time)");
+}
+
+void apply_resolution(Scene& scene, const std::vector<int>& resolution) {
+  if (resolution.empty()) return;
+  for (const int v : resolution)
+    if (v < 1 || v > 65536)
+      throw InputError(
+          fmt::format("--resolution {},{}: expected WIDTH,HEIGHT, each an integer from 1 to 65536",
+                      resolution[0], resolution[1]));
+  scene.camera.width = resolution[0];
+  scene.camera.height = resolution[1];
 }
 
 int run_render(const RenderOptions& o) {
@@ -82,6 +97,7 @@ int run_render(const RenderOptions& o) {
   }
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
+  apply_resolution(scene, o.resolution);
   for (const std::string& s : o.set) apply_setting_override(scene, s);
   if (!o.radiosity_export.empty())
     apply_setting_override(scene, "radiosity.export=" + o.radiosity_export);

@@ -163,6 +163,25 @@ case $name in
     [ "$?" = 2 ] || fail "path vs local: expected exit 2: $(cat "$dir/out.txt")"
     grep -q "DIFFER" "$dir/out.txt" || fail "no DIFFER: $(cat "$dir/out.txt")"
     expect_error 1 "unknown integrator 'pth'" -- compare "$dir/s.json" -i path,pth -o "$dir/cmp" ;;
+  compare_reference)
+    # --reference: a long path render (EXR with its variance layer) as the reference; path at
+    # fewer samples is within the bound (exit 0, WITHIN), local (direct light only) is not (exit
+    # 2, OUTSIDE); --resolution renders at another size; bad sizes and references are errors.
+    INTEGRATOR=path W=32 H=24 MATERIAL=grey scene
+    "$bin" render "$dir/s.json" -i path --spp 256 --resolution 16,12 -q -o "$dir/ref.exr" || fail "reference render failed"
+    "$bin" compare "$dir/s.json" -i path --spp 16 --resolution 16,12 --reference "$dir/ref.exr" > "$dir/out.txt" 2>&1 || fail "status $?: $(cat "$dir/out.txt")"
+    grep -q "WITHIN" "$dir/out.txt" || fail "no WITHIN: $(cat "$dir/out.txt")"
+    grep -q "at 16x12 (with its variance layer" "$dir/out.txt" || fail "variance layer not used: $(cat "$dir/out.txt")"
+    "$bin" compare "$dir/s.json" -i local --resolution 16,12 --reference "$dir/ref.exr" > "$dir/out.txt" 2>&1
+    [ "$?" = 2 ] || fail "local: expected exit 2: $(cat "$dir/out.txt")"
+    grep -q "OUTSIDE" "$dir/out.txt" || fail "no OUTSIDE: $(cat "$dir/out.txt")"
+    expect_error 1 "--resolution 0,12: expected WIDTH,HEIGHT" -- compare "$dir/s.json" -i path --resolution 0,12 --reference "$dir/ref.exr"
+    expect_error 1 "ref.exr: the reference is 16x12, smaller than the render's 32x24" -- compare "$dir/s.json" -i path --reference "$dir/ref.exr"
+    expect_error 1 "not the aspect ratio of the 8x8 render" -- compare "$dir/s.json" -i path --resolution 8,8 --reference "$dir/ref.exr"
+    expect_error 1 "$dir/none.exr" -- compare "$dir/s.json" -i path --resolution 16,12 --reference "$dir/none.exr"
+    expect_error 1 "--reference and --against cannot be combined" -- compare "$dir/s.json" -i path --against "$dir/s.json" --reference "$dir/ref.exr"
+    "$bin" render "$dir/s.json" --resolution 20,10 -q -o "$dir/r.pfm" || fail "render --resolution failed"
+    head -c 20 "$dir/r.pfm" | grep -q "20 10" || fail "render --resolution 20,10 wrote $(head -c 20 "$dir/r.pfm")" ;;
   compare_against_two_scenes)
     # --against: Bitterli's Cornell box from pbrt-v4 and from Tungsten, each integrator rendering
     # both (exit 0, one AGREE per integrator, a difference image each); with --lpe an error.

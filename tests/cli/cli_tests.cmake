@@ -3,7 +3,7 @@ foreach(case unknown_integrator unknown_integrator_in_file missing_scene malform
         empty_scene wrong_length bad_output_format bad_setting settings_in_file_checked info
         threads_identical sigint_writes_partial_image path_interrupt_resume_identical
         path_time_budget resume_bad_checkpoint compare_reports_and_exits
-        compare_lpe_reports_per_expression compare_against_two_scenes photon_and_sppm
+        compare_lpe_reports_per_expression compare_against_two_scenes compare_reference photon_and_sppm
         gl_render_headless gl_too_many_lights gl_spot_exponent_beyond_opengl gl_no_context)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_test.sh $<TARGET_FILE:candela_cli> ${case})

@@ -1,3 +1,4 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/film.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reference_comparison.cpp
 )

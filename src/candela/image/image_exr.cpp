@@ -84,7 +84,14 @@ std::string encode_exr(const Image& image, const std::vector<ImageLayer>& layers
   return stream.str();
 }
 
-Image decode_exr(std::string_view bytes, const std::string& name) {
+bool exr_has_layer(std::string_view bytes, const std::string& name, const std::string& layer) {
+  MemoryIStream stream(bytes, name);
+  Imf::InputFile file(stream);
+  const Imf::ChannelList& channels = file.header().channels();
+  return channels.findChannel(layer + ".R") || channels.findChannel(layer + ".Y");
+}
+
+Image decode_exr(std::string_view bytes, const std::string& name, const std::string& layer) {
   MemoryIStream stream(bytes, name);
   Imf::InputFile file(stream);
   const Imath::Box2i window = file.header().dataWindow();
@@ -98,18 +105,21 @@ Image decode_exr(std::string_view bytes, const std::string& name) {
   for (auto it = channels.begin(); it != channels.end(); ++it)
     found += fmt::format("{}{}", found.empty() ? "" : ", ", it.name());
   // Colour from R, G, B; failing all three, grey from Y (a luminance-only file).
-  const bool grey = !channels.findChannel("R") && !channels.findChannel("G") &&
-                    !channels.findChannel("B") && channels.findChannel("Y");
-  const std::vector<const char*> names =
-      grey ? std::vector<const char*>{"Y"} : std::vector<const char*>{"R", "G", "B"};
+  const std::string prefix = layer.empty() ? "" : layer + ".";
+  const auto has = [&](const char* c) { return channels.findChannel(prefix + c) != nullptr; };
+  const bool grey = !has("R") && !has("G") && !has("B") && has("Y");
+  std::vector<std::string> names;
+  for (const char* c :
+       grey ? std::vector<const char*>{"Y"} : std::vector<const char*>{"R", "G", "B"})
+    names.push_back(prefix + c);
   std::string missing;
-  for (const char* n : names)
+  for (const std::string& n : names)
     if (!channels.findChannel(n)) missing += fmt::format("{}{}", missing.empty() ? "" : ", ", n);
   if (!missing.empty())
     throw std::runtime_error(
-        fmt::format("EXR file lacks channel(s) {} (needs R, G, B or Y; found: {})", missing,
-                    found.empty() ? "none" : found));
-  for (const char* n : names) {
+        fmt::format("EXR file lacks channel(s) {} (needs {}R, {}G, {}B or {}Y; found: {})", missing,
+                    prefix, prefix, prefix, prefix, found.empty() ? "none" : found));
+  for (const std::string& n : names) {
     const Imf::Channel* channel = channels.findChannel(n);
     if (channel->xSampling != 1 || channel->ySampling != 1)
       throw std::runtime_error(

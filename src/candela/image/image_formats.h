@@ -18,7 +18,10 @@ namespace candela::image_format {
 // (image_exr.cpp).
 std::string encode_exr(const Image& image, const std::vector<ImageLayer>& layers = {});
 // Any R, G, B or Y channels, half, float or uint; `name` only appears in OpenEXR's messages.
-Image decode_exr(std::string_view bytes, const std::string& name);
+// With `layer`, the channels "<layer>.R", "<layer>.G", "<layer>.B" (or "<layer>.Y") instead.
+Image decode_exr(std::string_view bytes, const std::string& name, const std::string& layer = "");
+// Whether the EXR file has channel "<layer>.R" or "<layer>.Y".
+bool exr_has_layer(std::string_view bytes, const std::string& name, const std::string& layer);
 
 // Portable Float Map, little-endian, rows bottom to top (image_pfm.cpp).
 std::string encode_pfm(const Image& image);

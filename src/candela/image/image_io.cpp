@@ -171,4 +171,15 @@ Image read_image(const std::string& path) {
   }
 }
 
+std::optional<Image> read_image_layer(const std::string& path, const std::string& layer) {
+  if (read_format_of(path) != ReadFormat::kExr) return std::nullopt;
+  const std::string bytes = read_file(path);
+  try {
+    if (!image_format::exr_has_layer(bytes, path, layer)) return std::nullopt;
+    return image_format::decode_exr(bytes, path, layer);
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("cannot read '{}': {}", path, e.what()));
+  }
+}
+
 }  // namespace candela

@@ -3,6 +3,7 @@
 // PFM, HDR; 8-bit images decoded from sRGB).
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,9 @@ struct WriteOptions {
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {},
                  const std::vector<ImageLayer>& layers = {});
 Image read_image(const std::string& path);
+// Layer `layer` of an EXR file (channels "<layer>.R", ".G", ".B"), e.g. the "variance" layer
+// candela writes; an empty optional if the file is not an EXR or has no such layer.
+std::optional<Image> read_image_layer(const std::string& path, const std::string& layer);
 
 // sRGB transfer function (IEC 61966-2-1) and its inverse.
 double linear_to_srgb(double v);

@@ -44,6 +44,15 @@ class Film {
     p.sum_sq = value * value * static_cast<double>(count);
     p.count = count;
   }
+  // The same with `variance` (per channel) as the variance of that mean, so that
+  // pixel_variance(x, y) returns it for count >= 2: for progressive estimators that estimate their
+  // own variance (`sppm`, from the spread of its passes). Stored as the sum of squares that gives
+  // it: sum x^2 = n mean^2 + variance n (n - 1).
+  void set_pixel(int x, int y, const Color& value, uint32_t count, const Color& variance) {
+    set_pixel(x, y, value, count);
+    const double n = count;
+    if (count >= 2) pixels_[index(x, y)].sum_sq += variance * (n * (n - 1.0));
+  }
   // Turns on the AOV buffers (albedo, normal, depth); call before the first add_aov.
   void enable_aovs();
   bool has_aovs() const { return aovs_.size() != 0; }

@@ -72,6 +72,19 @@ void SppmIntegrator::camera_pass(int pass, RenderControl& control) {
   invalid_samples_ += invalid.load();
 }
 
+void SppmIntegrator::start_variance() {
+  std::vector<Vec3> points(pixels_.size());
+  std::vector<char> valid(pixels_.size(), 0);
+  for (size_t i = 0; i < pixels_.size(); ++i)
+    if (pixels_[i].vp) {
+      points[i] = pixels_[i].vp->si.hit.p;
+      valid[i] = 1;
+    }
+  const int w = sppm_correlation_half_width(points, valid, width_, height_, initial_radius_);
+  variance_.reset(width_, height_, w);
+  pass_estimates_.assign(pixels_.size(), Color(0.0));
+}
+
 void SppmIntegrator::photon_pass(int pass, RenderControl& control) {
   // The visible points of this pass, each with its pixel's current radius.
   const size_t n = pixels_.size();
@@ -167,6 +180,7 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
     if (control.cancel || (pass > 0 && control.out_of_time())) break;
     camera_pass(pass, control);
     if (control.cancel) break;  // the pass is not finished: the film keeps the previous one
+    if (pass == 0) start_variance();
     photon_pass(pass, control);
     if (control.cancel) break;
     photons_emitted_ += photons_per_pass_;
@@ -199,10 +213,22 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
           const size_t k = index * expressions_ + lpe_.paths_index();
           L = lpe_direct_[k] / passes + lpe_tau_[k] * density;  // --paths: only its paths
         }
-        film.set_pixel(x, y, finite(L), static_cast<uint32_t>(pass + 1));
+        L = finite(L);
+        // The image is the mean of the passes' estimates X_k (sppm.h), so X_K = K L_K -
+        // (K - 1) L_{K-1}: the input of the variance estimate (sppm_variance.h).
+        pass_estimates_[index] = passes * L - (passes - 1.0) * p.mean;
+        p.mean = L;
+        film.set_pixel(x, y, L, static_cast<uint32_t>(pass + 1));
         for (size_t i = 0; i < lpe_.layer_count; ++i)
           film.set_layer_pixel(
               x, y, i, finite(lpe_direct_[index * expressions_ + i] / passes + tau[i] * density));
+      }
+    variance_.add_pass(pass_estimates_);
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        const size_t index = static_cast<size_t>(y) * width_ + x;
+        film.set_pixel(x, y, pixels_[index].mean, static_cast<uint32_t>(pass + 1),
+                       variance_.variance(index));
       }
     control.samples_done += pixels_.size();
   }

@@ -24,6 +24,7 @@
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/monte_carlo_setup.h"
+#include "candela/integrators/sppm_variance.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/lpe/render_expressions.h"
 #include "candela/photon/eye_path.h"
@@ -45,6 +46,7 @@ class SppmIntegrator : public Integrator {
  private:
   struct PixelState {
     Color direct{0.0};  // sum over passes of emission + direct light at the visible point
+    Color mean{0.0};    // the image value after the last pass: the mean of the passes' X_k
     double radius = 0.0;
     double n = 0.0;
     Color tau{0.0};
@@ -54,6 +56,7 @@ class SppmIntegrator : public Integrator {
   };
   void camera_pass(int pass, RenderControl& control);
   void photon_pass(int pass, RenderControl& control);
+  void start_variance();  // after the first camera pass
 
   const Scene* scene_ = nullptr;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
@@ -65,6 +68,8 @@ class SppmIntegrator : public Integrator {
   std::vector<PixelState> pixels_;
   uint64_t photons_emitted_ = 0;
   uint64_t invalid_samples_ = 0;  // camera samples replaced by black
+  SppmVariance variance_;
+  std::vector<Color> pass_estimates_;  // X_k of the last pass, per pixel
   // Light path expressions: per pixel and expression (pixel-major), the direct sum, tau, phi.
   RenderExpressions lpe_;
   size_t expressions_ = 0;

@@ -17,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "../unit/reference_image_util.h"
 #include "candela/core/log.h"
 #include "candela/job/render_job.h"
 #include "candela/scene/load_scene.h"
@@ -92,23 +93,28 @@ TEST(SppmStandardError, CoversTheErrorInALitSphere) {
 namespace candela {
 namespace {
 
-// Exploration (not run by ctest): the scatter over seeds of Bitterli's Cornell box's image mean
-// and 8 x 8 / 4 x 4 block means against the reported SE, at default settings.
+// Exploration (disabled: about 6 s per seed at 32^2), for docs/INTEGRATORS.md: over seeds, the
+// scatter of Bitterli's Cornell box's image mean and 8 x 8 / 4 x 4 block means against the
+// reported SE, and the error of the seeds' mean against Tungsten's reference, at default
+// settings. Environment: SEEDS (10), SIZE (32), PASSES, PHOTONS, INTEGRATOR (sppm).
+//   build/tests/sppm_standard_error_test --gtest_also_run_disabled_tests --gtest_filter='*Cornell*'
 TEST(SppmStandardError, DISABLED_CornellScatterAgainstReportedSe) {
   set_log_level(LogLevel::kWarning);
   const int seeds = std::getenv("SEEDS") ? std::atoi(std::getenv("SEEDS")) : 10;
   const int size = std::getenv("SIZE") ? std::atoi(std::getenv("SIZE")) : 32;
-  for (const int block : {size, 8, 4}) {
-    (void)block;
-  }
   std::vector<std::vector<double>> means;  // per region: per seed
   std::vector<double> se_sum;
   std::vector<int> sizes;
+  std::vector<double> refs;
+  const Image reference =
+      test::load_reference(std::string(CANDELA_SHARED_DIR) +
+                               "/verify/cornell/bitterli_cc0/cornell-box_TungstenRender.exr",
+                           size, size);
   for (int seed = 0; seed < seeds; ++seed) {
     auto scene = std::make_unique<Scene>(load_scene(
         std::string(CANDELA_SHARED_DIR) + "/verify/cornell/bitterli_cc0/tungsten_scene.json"));
     scene->camera.width = scene->camera.height = size;
-    scene->render.integrator = "sppm";
+    scene->render.integrator = std::getenv("INTEGRATOR") ? std::getenv("INTEGRATOR") : "sppm";
     scene->render.seed = 100 + seed;
     if (std::getenv("PHOTONS"))
       apply_setting_override(*scene, std::string("sppm.photons=") + std::getenv("PHOTONS"));
@@ -125,6 +131,10 @@ TEST(SppmStandardError, DISABLED_CornellScatterAgainstReportedSe) {
               means.emplace_back();
               se_sum.push_back(0.0);
               sizes.push_back(block);
+              double ref = 0;
+              for (int j = y; j < y + block; ++j)
+                for (int i = x; i < x + block; ++i) ref += reference.at(i, j)[c] / (block * block);
+              refs.push_back(ref);
             }
             means[k].push_back(e.mean[c]);
             se_sum[k] += e.standard_error[c] / seeds;
@@ -132,13 +142,25 @@ TEST(SppmStandardError, DISABLED_CornellScatterAgainstReportedSe) {
   }
   for (const int block : {size, 8, 4}) {
     std::vector<double> ratios;
+    double worst_bias = 0, worst_z = 0;
+    size_t worst_k = 0;
     for (size_t k = 0; k < means.size(); ++k) {
       if (sizes[k] != block || se_sum[k] <= 0) continue;
       double m = 0, v = 0;
       for (double x : means[k]) m += x / seeds;
       for (double x : means[k]) v += (x - m) * (x - m) / (seeds - 1);
       ratios.push_back(std::sqrt(v) / se_sum[k]);
+      const double bias = (m - refs[k]) / refs[k];
+      if (std::abs(bias) > std::abs(worst_bias)) {
+        worst_bias = bias;
+        worst_z = (m - refs[k]) / (std::sqrt(v / seeds));
+        worst_k = k;
+      }
     }
+    std::printf(
+        "%dx%d regions: largest error of the %d-seed mean %+.2f %% (z %+.1f from the "
+        "scatter) at region %zu\n",
+        block, block, seeds, 100 * worst_bias, worst_z, worst_k);
     std::sort(ratios.begin(), ratios.end());
     double rms = 0;
     for (double r : ratios) rms += r * r / ratios.size();
@@ -146,6 +168,7 @@ TEST(SppmStandardError, DISABLED_CornellScatterAgainstReportedSe) {
                 block, block, std::sqrt(rms), ratios.front(), ratios[ratios.size() / 2],
                 ratios.back());
   }
+  set_log_level(LogLevel::kInfo);
 }
 
 }  // namespace

@@ -9,6 +9,12 @@
 // R -> 0 and N -> infinity together, so the estimate is consistent: its error goes to zero with
 // passes (alpha = 2/3 by default, the rate analysed by Knaus & Zwicker 2011).
 //
+// The image is a mean over passes: since tau_K = sum_k beta_k Phi_k R_{K+1}^2 / R_k^2 (R_k the
+// radius during pass k), L after K passes is (1/K) sum_k X_k with the pass estimates
+//   X_k = L_direct,k + beta_k Phi_k / (M pi R_k^2),  M the photons per pass
+// (Knaus & Zwicker 2011 derive the progressive estimate as this mean of per-pass estimates).
+// The film's variance is that of this mean, from the spread of the X_k (sppm_variance.h).
+//
 // Light path expressions (--paths, --lpe): photons carry the automaton's state; each expression
 // keeps its own tau with the pixel's shared radius (render/lpe_tracker.h).
 //

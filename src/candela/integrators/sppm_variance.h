@@ -20,12 +20,18 @@
 //
 // Why passes are the right batches: pass k's estimate uses the radius R_k, which depends on the
 // photons of passes < k, so the X_k are not independent. Their expectations E[X_k | passes < k]
-// differ from the pixel's value only by the smoothing bias (O(R_k^2), Knaus & Zwicker 2011,
-// section 4.2), so X_k - E[X_k | passes < k] are martingale differences: uncorrelated with every
-// earlier pass, and the variance of their mean is the mean of their conditional variances, which
-// the sample variance estimates without bias; the spread of the biases over passes only adds to
-// it (conservative). Knaus & Zwicker 2011 (section 4.3) analyse the progressive estimate the
-// same way, as the mean of per-pass estimates with variance Var[X_k] growing as R_k shrinks.
+// differ from the pixel's value only by the smoothing bias, O(R_k^2) (Knaus & Zwicker 2011,
+// "Progressive photon mapping: a probabilistic approach", ACM TOG 30(3), who analyse the
+// progressive estimate as the mean of per-pass estimates whose variance grows and whose bias
+// shrinks with R_k), so X_k - E[X_k | passes < k] are martingale differences: uncorrelated with
+// every earlier pass, the variance of their mean is the mean of their conditional variances, and
+// the sample variance estimates it without bias; the spread of the biases over passes only adds
+// to it (conservative). Hachisuka, Jarosz & Jensen 2010 ("A progressive error estimation
+// framework for photon density estimation") estimate the noise of progressive photon mapping in
+// the same way, from the sample variance of the per-pass estimates. The camera samples' pixel
+// positions are stratified over passes (Owen-scrambled (0,2) sequence, render/pixel_driver.h),
+// which the spread of passes does not see: at edges and at the light the SE errs on the safe
+// side, as for every integrator's s^2 / n (Film::pixel_variance).
 #pragma once
 
 #include <cstddef>

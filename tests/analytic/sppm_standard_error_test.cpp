@@ -44,6 +44,19 @@ std::string lit_sphere(uint64_t seed) {
                      fmt::arg("seed", seed), fmt::arg("rho", kRho), fmt::arg("i", kIntensity));
 }
 
+// Film::set_pixel with a variance (added for sppm): pixel() and pixel_variance() return what was
+// set, for count >= 2; one sample has variance 0 as for add_sample.
+TEST(SppmStandardError, FilmKeepsTheVarianceItWasGiven) {
+  Film film(2, 1);
+  film.set_pixel(0, 0, Color(0.5, 2.0, 0.0), 64, Color(1e-4, 3e-2, 0.0));
+  film.set_pixel(1, 0, Color(0.5), 1, Color(1.0));
+  for (int c = 0; c < 3; ++c) {
+    EXPECT_NEAR(film.pixel(0, 0)[c], Color(0.5, 2.0, 0.0)[c], 1e-15);
+    EXPECT_NEAR(film.pixel_variance(0, 0)[c], Color(1e-4, 3e-2, 0.0)[c], 1e-15);
+    EXPECT_EQ(film.pixel_variance(1, 0)[c], 0.0);
+  }
+}
+
 TEST(SppmStandardError, CoversTheErrorInALitSphere) {
   set_log_level(LogLevel::kWarning);
   constexpr int kSeeds = 10, kBlock = 8, kSize = 32;

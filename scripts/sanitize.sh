@@ -12,6 +12,8 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # Left out here (they run in scripts/test.sh): the renders of whole imported Cornell boxes against
 # references and against each other, which exercise the integrators (already covered here) for
-# tens of seconds each under ASan; the importers' parsing is covered by their small tests.
+# tens of seconds each under ASan; the importers' parsing is covered by their small tests. Likewise
+# the renders at default settings (*Defaults.*: millions of photons, 64 passes), whose code the
+# small tests of each integrator cover.
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit \
-  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell)'
+  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.)'

@@ -9,6 +9,12 @@
 
 namespace candela::test {
 
+// The old names, for tests that qualify them with test::.
+using candela::box_downsample;
+using candela::compare_to_reference;
+using candela::load_reference;
+using candela::region_error;
+
 inline void print_comparison(const ReferenceComparison& c, const std::string& what) {
   std::printf("%s", describe_comparison(c, what).c_str());
 }

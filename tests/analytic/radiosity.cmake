@@ -1,3 +1,5 @@
 # `radiosity` (src/candela/integrators/radiosity.h) rendered: against `path` on the Cornell box
 # and a scene of point, spot and directional lights; display modes; the PLY export.
 candela_add_test(radiosity_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_test.cpp)
+# Issue 18: radiosity at its default settings against Tungsten's render of Bitterli's Cornell box.
+candela_add_test(radiosity_defaults_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_defaults_test.cpp)

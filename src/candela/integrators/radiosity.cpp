@@ -12,6 +12,7 @@
 #include "candela/radiosity/full_matrix.h"
 #include "candela/radiosity/hierarchical.h"
 #include "candela/radiosity/ply_export.h"
+#include "candela/radiosity/reciprocity.h"
 #include "candela/render/pixel_driver.h"
 #include "candela/scene/instances.h"
 
@@ -63,6 +64,9 @@ std::vector<SettingSpec> radiosity_settings_schema() {
                      "raycast: n x n points on the source patch and n x n strata of the "
                      "receiving one",
                      true),
+      bool_setting("reciprocal", true,
+                   "full: make the form-factor matrix reciprocal, A_i F_ij = A_j F_ji, keeping "
+                   "its row sums (radiosity/reciprocity.h), so that energy balances"),
       number_setting("quadrature_order", 4, 1, 64,
                      "analytic: an n x n Gauss rule over the source patch", true),
       number_setting("visibility_rays", 4, 0, 1024,
@@ -210,6 +214,14 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     stats_.form_factors = F.evaluations;
     stats_.rays += F.rays;
     stats_.bytes = F.bytes();
+    if (setting_bool(scene, "radiosity", "reciprocal")) {
+      const ReciprocityResult rr = enforce_reciprocity(F, area);
+      log_info(
+          "radiosity: reciprocity enforced in {:.2f} s ({} scaling iterations): asymmetry "
+          "max|A_i F_ij - A_j F_ji| / max A_i F_ij {:.3g} -> {:.3g}, row sums kept to {:.2g}",
+          rr.seconds, rr.iterations, rr.asymmetry_before, rr.asymmetry_after, rr.row_error);
+      stats_.form_factor_s += rr.seconds;
+    }
     for (float f : F.f) stats_.links += f != 0.0f;
     log_info("radiosity: {} form factors ({}) in {:.2f} s ({:.3g} per second, {} rays), {:.1f} MB",
              F.evaluations, ff, F.seconds, F.evaluations / std::max(F.seconds, 1e-9), F.rays,

@@ -8,6 +8,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/hemicube.cpp
   ${CMAKE_CURRENT_LIST_DIR}/raycast_form_factor.cpp
   ${CMAKE_CURRENT_LIST_DIR}/full_matrix.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/reciprocity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/solvers.cpp
   ${CMAKE_CURRENT_LIST_DIR}/hierarchical.cpp
   ${CMAKE_CURRENT_LIST_DIR}/direct_light.cpp

@@ -20,6 +20,7 @@
 
 #include "../unit/reference_image_util.h"
 #include "candela/core/log.h"
+#include "candela/image/image_io.h"
 #include "candela/integrators/radiosity.h"
 #include "candela/job/render_job.h"
 #include "candela/scene/load_scene.h"
@@ -39,7 +40,7 @@ int render_size() {
 void check_defaults(const std::string& path, bool drop_spp) {
   if (!std::filesystem::exists(path) || !std::filesystem::exists(kReference))
     GTEST_SKIP() << "the Bitterli Cornell box is not on this machine";
-  set_log_level(LogLevel::kWarning);
+  set_log_level(std::getenv("CANDELA_RADIOSITY_DEFAULTS_MAP") ? LogLevel::kInfo : LogLevel::kWarning);
   const int size = render_size();
   auto scene = std::make_unique<Scene>(load_scene(path));
   scene->camera.width = scene->camera.height = size;
@@ -67,6 +68,8 @@ void check_defaults(const std::string& path, bool drop_spp) {
   if (std::getenv("CANDELA_RADIOSITY_DEFAULTS_MAP")) {
     // The signed relative error of every 4 x 4 block's luminance, in per cent.
     const Film& film = *result.film;
+    write_image("/tmp/rad/render.png", film.resolve());
+    write_image("/tmp/rad/reference.png", reference);
     for (int y = 0; y < size; y += 4) {
       for (int x = 0; x < size; x += 4) {
         double a = 0.0, b = 0.0;

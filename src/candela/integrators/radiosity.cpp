@@ -80,10 +80,19 @@ std::vector<SettingSpec> radiosity_settings_schema() {
                      "sweeps (shooting: times the patch count in shots)", true),
       number_setting("direct_samples", 4, 1, 4096,
                      "points per patch for point, spot, directional and environment light", true),
-      choice_setting("display", "smooth", {"flat", "smooth", "final_gather"},
+      choice_setting("display", "two_pass", {"flat", "smooth", "final_gather", "two_pass"},
                      "flat: one shade per patch; smooth: interpolated from vertices; "
                      "final_gather: one bounce from the solution (giving `final_gather` alone "
-                     "selects it)"),
+                     "selects it); two_pass: direct light per pixel, indirect interpolated"),
+      number_setting("cover_rays", 16, 0, 4096,
+                     "rays per point (2 x 2 per patch) that tell covered parts of patches (a "
+                     "floor under a box) from visible ones; the solution samples only the "
+                     "visible part (0: off)",
+                     true),
+      number_setting("indirect_points", 2, 1, 16,
+                     "two_pass: n x n points per patch gather its indirect irradiance", true),
+      number_setting("indirect_rays", 256, 1, 65536, "two_pass: rays per point of indirect_points",
+                     true),
       number_setting("final_gather", 32, 1, 65536, "final gather rays per pixel sample", true),
       choice_setting("export", "", {},
                      "write the patches with their radiosity as a PLY file (vertex colours)"),
@@ -109,14 +118,16 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   if (!setting_given(scene, "radiosity", "display") &&
       setting_given(scene, "radiosity", "final_gather"))
     display = "final_gather";
-  mode_ = display == "flat"     ? DisplayMode::kFlat
-          : display == "smooth" ? DisplayMode::kSmooth
-                                : DisplayMode::kFinalGather;
+  mode_ = display == "flat"           ? DisplayMode::kFlat
+          : display == "smooth"       ? DisplayMode::kSmooth
+          : display == "final_gather" ? DisplayMode::kFinalGather
+                                      : DisplayMode::kTwoPass;
   gather_rays_ = inum("final_gather");
   lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
   bounce_sets_ = lpe_.automaton ? bounce_sets(*lpe_.automaton) : std::vector<BounceSet>{};
-  // In final_gather mode the gathered patch values stand for one more reflection (display.h).
-  const int shift = mode_ == DisplayMode::kFinalGather ? 1 : 0;
+  // In final_gather and two_pass mode the gathered patch values stand for one more reflection
+  // (display.h).
+  const int shift = gathers() ? 1 : 0;
   bool needs_terms = false;
   for (size_t i = 0; i < bounce_sets_.size(); ++i) {
     const BounceSet& set = bounce_sets_[i];
@@ -193,7 +204,25 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     emission[static_cast<size_t>(i)] = mesh_->exitance()[static_cast<size_t>(e)];
     area[static_cast<size_t>(i)] = mesh_->element(e).area;
   }
+  // The covered parts of patches (radiosity/indirect_field.h): a patch exchanges light with
+  // the area of it that is not inside a closed object, sampled at that part's centre.
+  Coverage coverage;
+  if (const int cover_rays = inum("cover_rays"); cover_rays > 0) {
+    t = std::chrono::steady_clock::now();
+    coverage = leaf_coverage(*mesh_, *accel_, 2, cover_rays, seed);
+    stats_.rays += coverage.rays;
+    std::vector<double> visible(area);
+    int partly = 0;
+    for (size_t i = 0; i < visible.size(); ++i) {
+      visible[i] *= coverage.uncovered[i];
+      partly += coverage.uncovered[i] > 0.0 && coverage.uncovered[i] < 1.0;
+    }
+    area.swap(visible);
+    log_info("radiosity: {} patches covered (inside closed objects), {} partly, in {:.2f} s",
+             coverage.covered_leaves, partly, seconds_since(t));
+  }
 
+  std::vector<Color> first_bounce;  // b1 = rho (D + F E) per leaf, for the two_pass display
   if (method == "full") {
     if (full_matrix_bytes(n) > kFullMatrixMaxBytes)
       throw InputError(fmt::format(
@@ -209,6 +238,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     fo.raycast_samples = inum("raycast_samples");
     fo.analytic_order = inum("quadrature_order");
     fo.seed = seed;
+    fo.hemicube_at = coverage.centre;
     FormFactorMatrix F = compute_form_factor_matrix(*mesh_, *accel_, fo);
     stats_.form_factor_s = F.seconds;
     stats_.form_factors = F.evaluations;
@@ -237,6 +267,9 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     const SolveResult r = solve_radiosity(F, e_total, rho, area, so, leaf_radiosity_);
     record_solve(r, &stats_);
     stats_.energy = energy_balance(F, emission, direct, rho, area, leaf_radiosity_);
+    first_bounce.resize(static_cast<size_t>(n));
+    for (size_t i = 0; i < first_bounce.size(); ++i)
+      first_bounce[i] = rho[i] * (direct[i] + gather_row(F, i, emission));
     if (needs_terms) {
       // b_1 = rho D + rho F E (radiosity/bounce_terms.h), from the same matrix.
       std::vector<Color> first(static_cast<size_t>(n));
@@ -276,6 +309,9 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     stats_.rays += r.rays;
     stats_.bytes = r.bytes;
     stats_.energy = hr.energy_balance();
+    first_bounce = hr.leaf_irradiance_from_emission();
+    for (size_t i = 0; i < first_bounce.size(); ++i)
+      first_bounce[i] = rho[i] * (direct[i] + first_bounce[i]);
     log_info(
         "radiosity: hierarchical: {} links, {} form factors, {} refinement passes, {} sweeps in "
         "{:.2f} s, residual {:.3g}, {:.1f} MB",
@@ -297,6 +333,22 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   for (const std::vector<Color>& b : lpe_leaf_radiosity_)
     lpe_displays_.push_back(
         std::make_unique<RadiosityDisplay>(*mesh_, *accel_, b, *lights_, *emitters_));
+  if (mode_ == DisplayMode::kTwoPass) {
+    t = std::chrono::steady_clock::now();
+    const int points = inum("indirect_points"), rays = inum("indirect_rays");
+    uint64_t traced = display_->prepare_two_pass(points, rays, seed, first_bounce);
+    // An expression's leaf values hold b1 iff it selects L D D E (j = 1 at the gather hit).
+    for (size_t i = 0; i < lpe_displays_.size(); ++i)
+      traced += lpe_displays_[i]->prepare_two_pass(points, rays, seed,
+                                                   bounce_sets_[i].contains(2)
+                                                       ? std::span<const Color>(first_bounce)
+                                                       : std::span<const Color>());
+    stats_.rays += traced;
+    log_info(
+        "radiosity: two_pass indirect field: {} rays in {:.2f} s, {} of {} patches covered "
+        "(inside closed objects)",
+        traced, seconds_since(t), display_->indirect_field().covered_leaves, n);
+  }
 }
 
 void RadiosityIntegrator::select_lpe_radiosity(std::span<const Color> emission, BounceTerms* terms,
@@ -312,7 +364,7 @@ void RadiosityIntegrator::select_lpe_radiosity(std::span<const Color> emission, 
 }
 
 void RadiosityIntegrator::render(Film& film, RenderControl& control) {
-  const bool final_gather = mode_ == DisplayMode::kFinalGather;
+  const bool final_gather = gathers();
   PixelDriverOptions o("radiosity", *camera_, scene_->render.seed);
   o.expressions = &lpe_;
   render_pixels(film, control, o, [&](const Ray& ray, PixelSample& s) {

@@ -13,7 +13,8 @@
 //
 // Settings (render.radiosity): method, form_factors, solver, patches, patch_area, hemicube_res,
 // hemicube_points, raycast_samples, quadrature_order, visibility_rays, bf_epsilon, tolerance,
-// max_iterations, direct_samples, display, final_gather, export. docs/INTEGRATORS.md documents
+// max_iterations, direct_samples, display, final_gather, indirect_points, indirect_rays,
+// reciprocal, export. docs/INTEGRATORS.md documents
 // them.
 #pragma once
 
@@ -67,6 +68,11 @@ class RadiosityIntegrator : public Integrator {
   std::span<const Color> leaf_radiosity() const { return leaf_radiosity_; }
   const RadiosityDisplay& display() const { return *display_; }
   DisplayMode display_mode() const { return mode_; }
+  // final_gather and two_pass: direct light per pixel, so a displayed patch value stands for
+  // one more diffuse reflection (light path expressions).
+  bool gathers() const {
+    return mode_ == DisplayMode::kFinalGather || mode_ == DisplayMode::kTwoPass;
+  }
 
  private:
   // Fills lpe_leaf_radiosity_ from leaf_radiosity_ (B) and the leaves' emission E.

@@ -106,4 +106,21 @@ std::optional<EmitterSampler::Sample> EmitterSampler::sample(double u_pick, cons
   return out;
 }
 
+Color direct_irradiance_at(const Accel& accel, const DirectLights& lights,
+                           const EmitterSampler& emitters, const Vec3& p, const Vec3& n,
+                           double u_pick, const Vec2& u_point, uint64_t* rays) {
+  Color irradiance = lights.irradiance(accel, p, n, rays);
+  if (const auto s = emitters.sample(u_pick, u_point)) {
+    const Vec3 w = s->p - p;
+    const double d2 = glm::dot(w, w), d = std::sqrt(d2);
+    const double cos_x = glm::dot(n, w) / d, cos_y = -glm::dot(s->n, w) / d;
+    if (cos_x > 0.0 && cos_y > 0.0) {
+      ++*rays;
+      if (!accel.occluded(shadow_ray_to(p, n, s->p)))
+        irradiance += s->radiance * (cos_x * cos_y / (d2 * s->pdf_area));
+    }
+  }
+  return irradiance;
+}
+
 }  // namespace candela

@@ -42,7 +42,6 @@ RadiosityDisplay::RadiosityDisplay(const PatchMesh& mesh, const Accel& accel,
   const double q = 1e-7 * std::max(extent, 1e-30);
   std::unordered_map<VertexKey, std::vector<int>, VertexKeyHash> index;
   std::vector<Vec3> vertex_normal;
-  std::vector<double> weight;
   corners_.resize(n);
   for (size_t i = 0; i < n; ++i) {
     const Element& e = mesh.element(mesh.leaves()[i]);
@@ -65,23 +64,58 @@ RadiosityDisplay::RadiosityDisplay(const PatchMesh& mesh, const Accel& accel,
         ids.push_back(id);
         vertex_value_.push_back(Color(0.0));
         vertex_normal.push_back(e.normal);
-        weight.push_back(0.0);
       }
-      vertex_value_[static_cast<size_t>(id)] += e.area * reflected_[i];
-      weight[static_cast<size_t>(id)] += e.area;
       corners_[i][static_cast<size_t>(k)] = id;
     }
   }
-  for (size_t v = 0; v < vertex_value_.size(); ++v)
-    if (weight[v] > 0.0) vertex_value_[v] /= weight[v];
+  vertex_value_ = vertex_values(reflected_, {});
+}
+
+std::vector<Color> RadiosityDisplay::vertex_values(std::span<const Color> leaf_values,
+                                                   std::span<const double> weight) const {
+  size_t vertices = 0;
+  for (const auto& c : corners_)
+    for (int v : c) vertices = std::max(vertices, static_cast<size_t>(v + 1));
+  std::vector<Color> value(vertices, Color(0.0)), plain(vertices, Color(0.0));
+  std::vector<double> w(vertices, 0.0), plain_w(vertices, 0.0);
+  for (size_t i = 0; i < corners_.size(); ++i) {
+    const double a = mesh_.element(mesh_.leaves()[i]).area;
+    const double wi = weight.empty() ? a : a * weight[i];
+    for (int v : corners_[i]) {
+      if (v < 0) continue;
+      value[static_cast<size_t>(v)] += wi * leaf_values[i];
+      w[static_cast<size_t>(v)] += wi;
+      plain[static_cast<size_t>(v)] += a * leaf_values[i];
+      plain_w[static_cast<size_t>(v)] += a;
+    }
+  }
+  // A vertex whose patches are all covered (never seen) keeps the plain area mean.
+  for (size_t v = 0; v < vertices; ++v)
+    value[v] = w[v] > 0.0 ? value[v] / w[v] : (plain_w[v] > 0.0 ? plain[v] / plain_w[v] : value[v]);
+  return value;
+}
+
+uint64_t RadiosityDisplay::prepare_two_pass(int points, int rays, uint64_t seed,
+                                            std::span<const Color> first_bounce) {
+  field_ = gather_indirect_field(mesh_, accel_, lights_, emitters_, reflected_, first_bounce,
+                                 points, rays, seed);
+  // Scenes whose closed objects face inwards would look covered everywhere: then no point is
+  // left out.
+  const bool trust = 2 * field_.covered_leaves <= static_cast<int>(reflected_.size());
+  vertex_patches_ =
+      vertex_values(field_.from_patches, trust ? field_.uncovered : std::vector<double>{});
+  vertex_env_ = vertex_values(field_.environment, trust ? field_.uncovered : std::vector<double>{});
+  return field_.rays;
 }
 
 Color RadiosityDisplay::reflected_smooth(const PatchLocation& loc) const {
+  return interpolate(loc, vertex_value_);
+}
+
+Color RadiosityDisplay::interpolate(const PatchLocation& loc, std::span<const Color> vertex) const {
   const Element& e = mesh_.element(loc.element);
   const auto& c = corners_[static_cast<size_t>(e.leaf)];
-  const auto value = [&](int k) {
-    return vertex_value_[static_cast<size_t>(c[static_cast<size_t>(k)])];
-  };
+  const auto value = [&](int k) { return vertex[static_cast<size_t>(c[static_cast<size_t>(k)])]; };
   const double u = std::clamp(loc.u, 0.0, 1.0), v = std::clamp(loc.v, 0.0, 1.0);
   if (e.triangle) {
     const double w0 = std::max(0.0, 1.0 - u - v);
@@ -89,6 +123,13 @@ Color RadiosityDisplay::reflected_smooth(const PatchLocation& loc) const {
   }
   return (1.0 - u) * (1.0 - v) * value(0) + u * (1.0 - v) * value(1) + u * v * value(2) +
          (1.0 - u) * v * value(3);
+}
+
+Color RadiosityDisplay::direct_irradiance(const Vec3& p, const Vec3& n, Pcg32& rng,
+                                          uint64_t* rays) const {
+  const Vec2 u_point = rng.next_2d();
+  const double u_pick = rng.next_float01();
+  return direct_irradiance_at(accel_, lights_, emitters_, p, n, u_pick, u_point, rays);
 }
 
 Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_rays, Pcg32& rng,
@@ -120,18 +161,11 @@ Color RadiosityDisplay::radiance(const Ray& ray, DisplayMode mode, int gather_ra
   const Vec3 n = hit->n_side();
   const Color rho = clamp01(opengl_coefficients(m, scene, hit->uv, hit->front_face).diffuse);
   if (is_black(rho)) return le;
-  Color irradiance = lights_.irradiance(accel_, hit->p, n, rays);
-  const Vec2 u_point = rng.next_2d();
-  const double u_pick = rng.next_float01();
-  if (const auto s = emitters_.sample(u_pick, u_point)) {
-    const Vec3 w = s->p - hit->p;
-    const double d2 = glm::dot(w, w), d = std::sqrt(d2);
-    const double cos_x = glm::dot(n, w) / d, cos_y = -glm::dot(s->n, w) / d;
-    if (cos_x > 0.0 && cos_y > 0.0) {
-      ++*rays;
-      if (!accel_.occluded(shadow_ray_to(hit->p, n, s->p)))
-        irradiance += s->radiance * (cos_x * cos_y / (d2 * s->pdf_area));
-    }
+  const Color irradiance = direct_irradiance(hit->p, n, rng, rays);
+  if (mode == DisplayMode::kTwoPass) {
+    out.direct = rho * (irradiance + interpolate(loc, vertex_env_)) * kInvPi;
+    out.reflected = rho * interpolate(loc, vertex_patches_) * kInvPi;
+    return le + out.direct + out.reflected;
   }
   Vec3 t1, t2;
   orthonormal_basis(n, t1, t2);

@@ -10,6 +10,12 @@
 //                 from point/spot/directional lights exactly, plus rho times the mean over N
 //                 cosine-distributed rays of the reflected radiance (B - E) / pi at their hits,
 //                 so meshing artefacts of the first bounce disappear.
+//   two_pass      (the default) direct light per pixel as in final_gather (one next-event sample
+//                 of the emitters per camera sample, point/spot/directional lights exactly), plus
+//                 rho/pi times the INDIRECT irradiance interpolated from vertex values as in
+//                 smooth, each patch's gathered at its uncovered points (indirect_field.h; Chen,
+//                 Rushmeier, Miller & Turner 1991 section 3): shadows and contact edges are as
+//                 sharp as the pixel samples, and only the smooth indirect part is meshed.
 #pragma once
 
 #include <array>
@@ -20,11 +26,12 @@
 #include "candela/core/rng.h"
 #include "candela/geometry/accel.h"
 #include "candela/radiosity/direct_light.h"
+#include "candela/radiosity/indirect_field.h"
 #include "candela/radiosity/patch_mesh.h"
 
 namespace candela {
 
-enum class DisplayMode { kFlat, kSmooth, kFinalGather };
+enum class DisplayMode { kFlat, kSmooth, kFinalGather, kTwoPass };
 
 class RadiosityDisplay {
  public:
@@ -32,11 +39,19 @@ class RadiosityDisplay {
   RadiosityDisplay(const PatchMesh& mesh, const Accel& accel, std::span<const Color> leaf_radiosity,
                    const DirectLights& lights, const EmitterSampler& emitters);
 
+  // Gathers the indirect field for two_pass display (indirect_field.h): n x n points per patch,
+  // `rays` rays each; first_bounce: rho times the direct irradiance per leaf where the leaf
+  // values include it (else empty). Returns the rays traced.
+  uint64_t prepare_two_pass(int points, int rays, uint64_t seed,
+                            std::span<const Color> first_bounce);
+  const IndirectField& indirect_field() const { return field_; }
+
   // The radiance of a camera ray by the number k of diffuse reflections of its paths L D^k E
   // (light path expressions, docs/LPE.md "radiosity"): `emitted` is k = 0 (an emitter or the
   // environment seen directly); in final_gather mode `direct` is k = 1 (the next-event and
   // point-light irradiance and the gather rays that escape to the environment) and `reflected`
-  // the gather rays' patch values (B - E) / pi, whose paths have one more D than the patch's;
+  // the gather rays' patch values (B - E) / pi, whose paths have one more D than the patch's
+  // (two_pass: the same split, with the interpolated H_env in `direct`, H_patch in `reflected`);
   // in flat and smooth mode `reflected` is (B - E) / pi of the patch seen and `direct` is 0.
   struct Parts {
     Color emitted{0.0}, direct{0.0}, reflected{0.0};
@@ -58,6 +73,13 @@ class RadiosityDisplay {
   int vertex_count() const { return static_cast<int>(vertex_value_.size()); }
 
  private:
+  // Irradiance at a hit from the point lights (exactly) and the emitters (one sample).
+  Color direct_irradiance(const Vec3& p, const Vec3& n, Pcg32& rng, uint64_t* rays) const;
+  // Per-vertex values of a per-leaf field: means weighted by area times `weight` (empty: 1).
+  std::vector<Color> vertex_values(std::span<const Color> leaf_values,
+                                   std::span<const double> weight) const;
+  Color interpolate(const PatchLocation& loc, std::span<const Color> vertex) const;
+
   const PatchMesh& mesh_;
   const Accel& accel_;
   const DirectLights& lights_;
@@ -65,6 +87,8 @@ class RadiosityDisplay {
   std::vector<Color> reflected_;             // per leaf
   std::vector<std::array<int, 4>> corners_;  // per leaf: vertex ids
   std::vector<Color> vertex_value_;
+  IndirectField field_;
+  std::vector<Color> vertex_patches_, vertex_env_;  // two_pass: the field at the vertices
 };
 
 }  // namespace candela

@@ -47,7 +47,10 @@ FormFactorMatrix compute_form_factor_matrix(const PatchMesh& mesh, const Accel& 
       const Element& ej = mesh.element(leaves[i]);
       std::fill(row.begin(), row.end(), 0.0);
       if (hemicube) {
-        for (const auto& [x, w] : hemicube_placements(ej, options.hemicube_points))
+        auto placements = hemicube_placements(ej, options.hemicube_points);
+        if (options.hemicube_points <= 1 && i < options.hemicube_at.size())
+          placements[0].first = options.hemicube_at[i];
+        for (const auto& [x, w] : placements)
           local_rays += hemicube->accumulate(accel, mesh, x, ej.normal, w, row, {});
         local_evals += n;
       } else {

@@ -22,6 +22,9 @@ struct FormFactorOptions {
   int raycast_samples = 1;  // n x n points on the source patch and n x n strata of the target
   int analytic_order = 4;   // n x n Gauss points over the source patch
   uint64_t seed = 0;
+  // Hemicube with hemicube_points 1: per leaf, where to place it (empty: the centroid), e.g.
+  // the centre of the patch's uncovered part (indirect_field.h, leaf_coverage).
+  std::vector<Vec3> hemicube_at;
 };
 
 struct FormFactorMatrix {

@@ -279,6 +279,21 @@ std::vector<Color> HierarchicalRadiosity::leaf_radiosity() const {
   return b;
 }
 
+std::vector<Color> HierarchicalRadiosity::leaf_irradiance_from_emission() const {
+  std::vector<Color> h;
+  h.reserve(mesh_.leaves().size());
+  for (int leaf : mesh_.leaves()) {
+    Color sum(0.0);
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)  // the leaf and its ancestors
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        sum += static_cast<double>(links_[l].form_factor) *
+               mesh_.exitance()[static_cast<size_t>(links_[l].source)];
+    h.push_back(sum);
+  }
+  return h;
+}
+
 EnergyBalance HierarchicalRadiosity::energy_balance() const {
   EnergyBalance e;
   Color leaving(0.0), delivered(0.0);

@@ -81,6 +81,9 @@ class HierarchicalRadiosity {
   // input (emission + direct light), absorbed (1 - rho) x the leaves' irradiance, escaped (what
   // leaves the patches minus what the links deliver).
   EnergyBalance energy_balance() const;
+  // Per leaf: the irradiance its links (and its ancestors') deliver from emission E alone, the
+  // direct light of emitters in the solution (for the two_pass display, display.h).
+  std::vector<Color> leaf_irradiance_from_emission() const;
 
  private:
   void refine(int r, int s, double eps, std::vector<HierarchicalLink>& out, uint64_t& evals,

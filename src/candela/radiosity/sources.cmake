@@ -13,6 +13,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/hierarchical.cpp
   ${CMAKE_CURRENT_LIST_DIR}/direct_light.cpp
   ${CMAKE_CURRENT_LIST_DIR}/display.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/indirect_field.cpp
   ${CMAKE_CURRENT_LIST_DIR}/bounce_terms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ply_export.cpp
 )

@@ -1,0 +1,68 @@
+// The smooth part of the two-pass display (display.h, `two_pass`): per patch, the irradiance
+// that arrives from the solution's reflected radiosity, gathered at points of the patch that are
+// not covered by other geometry. The display computes the direct light of emitters and point
+// lights exactly per pixel and takes only this indirect irradiance from the patches, which is
+// smooth (the progressive multi-pass method of Chen, Rushmeier, Miller & Turner 1991, "A
+// Progressive Multi-Pass Method for Global Illumination", section 3: direct light per pixel,
+// indirect from a coarse radiosity solution; Ward's irradiance interpolation rests on the same
+// smoothness).
+//
+//   H_patch(x) = pi * mean over cosine-distributed rays from x of (B - E)(hit) / pi
+//   H_env(x)   = pi * mean of the environment radiance of the rays that escape
+//
+// (cosine sampling: E = integral L cos dw = pi E[L], pdf cos / pi). One bounce further (as
+// photon mapping's final gather, Jensen 2001 section 9.3, and the issue's "do not trust the
+// solution close to the gather point"): at each hit y on patch P the flat first bounce of the
+// solution, rho_P (D + F E)_P, is replaced by rho_P times the direct irradiance at y itself
+// (one next-event sample, direct_irradiance_at), so a penumbra or a contact shadow across P is
+// seen where it is:  (B - E)(y) = max(0, (B - E)_P - b1_P) + rho_P E_direct(y). Each patch is
+// sampled at n x n stratified points with `rays` rays each. A point whose rays see almost only the
+// back faces of geometry (more than kCoveredBackFraction of them) lies inside a closed object -- a
+// floor under a box -- and is left out: a patch's value is the mean over its uncovered points,
+// and its weight in the vertex interpolation the uncovered fraction, so a contact edge
+// through a patch neither darkens nor brightens its visible part.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "candela/geometry/accel.h"
+#include "candela/radiosity/direct_light.h"
+#include "candela/radiosity/patch_mesh.h"
+
+namespace candela {
+
+inline constexpr double kCoveredBackFraction = 0.9;
+
+struct IndirectField {
+  std::vector<Color> from_patches;  // per leaf: H_patch (W/m^2), the paths L D D+ at the patch
+  std::vector<Color> environment;   // per leaf: H_env, the paths L D from the environment
+  std::vector<double> uncovered;    // per leaf: fraction of its points not covered
+  uint64_t rays = 0;
+  int covered_leaves = 0;  // leaves with no uncovered point
+};
+
+// Which parts of each patch are covered, by the test above: n x n stratum centres with `rays`
+// rays each. `uncovered` per leaf is the fraction of its points not covered, `centre` the mean
+// of those points (the centroid where all are covered): where the solution samples the patch
+// (its hemicube), so that a patch's radiosity is that of its visible part.
+struct Coverage {
+  std::vector<double> uncovered;
+  std::vector<Vec3> centre;
+  int covered_leaves = 0;
+  uint64_t rays = 0;
+};
+Coverage leaf_coverage(const PatchMesh& mesh, const Accel& accel, int points, int rays,
+                       uint64_t seed);
+
+// `reflected`: B - E per leaf. points: n of the n x n points per patch; rays per point.
+// first_bounce: b1 = rho (D + F E) per leaf where `reflected` includes it; empty: the flat
+// values are used as they are (light path expressions that leave out L D at the hit).
+IndirectField gather_indirect_field(const PatchMesh& mesh, const Accel& accel,
+                                    const DirectLights& lights, const EmitterSampler& emitters,
+                                    std::span<const Color> reflected,
+                                    std::span<const Color> first_bounce, int points, int rays,
+                                    uint64_t seed);
+
+}  // namespace candela

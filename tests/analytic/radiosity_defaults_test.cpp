@@ -70,6 +70,14 @@ void check_defaults(const std::string& path, bool drop_spp) {
     const Film& film = *result.film;
     write_image("/tmp/rad/render.png", film.resolve());
     write_image("/tmp/rad/reference.png", reference);
+    Image error(size, size);
+    for (int j = 0; j < size; ++j)
+      for (int i = 0; i < size; ++i) {
+        const double a = luminance(film.pixel(i, j)), b = luminance(reference.at(i, j));
+        const double e = b > 0.0 ? (a - b) / b : 0.0;  // red: too bright, blue: too dark
+        error.set(i, j, Color(std::clamp(0.5 + 5 * e, 0.0, 1.0), 0.5, std::clamp(0.5 - 5 * e, 0.0, 1.0)));
+      }
+    write_image("/tmp/rad/error.png", error);
     for (int y = 0; y < size; y += 4) {
       for (int x = 0; x < size; x += 4) {
         double a = 0.0, b = 0.0;

@@ -89,9 +89,9 @@ std::vector<SettingSpec> radiosity_settings_schema() {
                      "floor under a box) from visible ones; the solution samples only the "
                      "visible part (0: off)",
                      true),
-      number_setting("indirect_points", 2, 1, 16,
-                     "two_pass: n x n points per patch gather its indirect irradiance", true),
-      number_setting("indirect_rays", 256, 1, 65536, "two_pass: rays per point of indirect_points",
+      number_setting("indirect_rays", 256, 1, 65536,
+                     "two_pass: rays near each corner of each patch that gather its indirect "
+                     "irradiance",
                      true),
       number_setting("final_gather", 32, 1, 65536, "final gather rays per pixel sample", true),
       choice_setting("export", "", {},
@@ -335,11 +335,11 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
         std::make_unique<RadiosityDisplay>(*mesh_, *accel_, b, *lights_, *emitters_));
   if (mode_ == DisplayMode::kTwoPass) {
     t = std::chrono::steady_clock::now();
-    const int points = inum("indirect_points"), rays = inum("indirect_rays");
-    uint64_t traced = display_->prepare_two_pass(points, rays, seed, first_bounce);
+    const int rays = inum("indirect_rays");
+    uint64_t traced = display_->prepare_two_pass(rays, seed, first_bounce);
     // An expression's leaf values hold b1 iff it selects L D D E (j = 1 at the gather hit).
     for (size_t i = 0; i < lpe_displays_.size(); ++i)
-      traced += lpe_displays_[i]->prepare_two_pass(points, rays, seed,
+      traced += lpe_displays_[i]->prepare_two_pass(rays, seed,
                                                    bounce_sets_[i].contains(2)
                                                        ? std::span<const Color>(first_bounce)
                                                        : std::span<const Color>());

@@ -95,16 +95,41 @@ std::vector<Color> RadiosityDisplay::vertex_values(std::span<const Color> leaf_v
   return value;
 }
 
-uint64_t RadiosityDisplay::prepare_two_pass(int points, int rays, uint64_t seed,
+uint64_t RadiosityDisplay::prepare_two_pass(int rays, uint64_t seed,
                                             std::span<const Color> first_bounce) {
-  field_ = gather_indirect_field(mesh_, accel_, lights_, emitters_, reflected_, first_bounce,
-                                 points, rays, seed);
-  // Scenes whose closed objects face inwards would look covered everywhere: then no point is
-  // left out.
+  field_ = gather_indirect_field(mesh_, accel_, lights_, emitters_, reflected_, first_bounce, rays,
+                                 seed);
+  // Vertex value: the mean of the uncovered near-corner estimates at it (all of them where
+  // none is uncovered: a vertex never seen). Scenes whose closed objects face inwards would look
+  // covered everywhere: then no point is left out.
   const bool trust = 2 * field_.covered_leaves <= static_cast<int>(reflected_.size());
-  vertex_patches_ =
-      vertex_values(field_.from_patches, trust ? field_.uncovered : std::vector<double>{});
-  vertex_env_ = vertex_values(field_.environment, trust ? field_.uncovered : std::vector<double>{});
+  const size_t vertices = vertex_value_.size();
+  vertex_patches_.assign(vertices, Color(0.0));
+  vertex_env_.assign(vertices, Color(0.0));
+  std::vector<Color> all_p(vertices, Color(0.0)), all_e(vertices, Color(0.0));
+  std::vector<double> w(vertices, 0.0), all_w(vertices, 0.0);
+  for (size_t i = 0; i < corners_.size(); ++i)
+    for (size_t k = 0; k < 4; ++k) {
+      const int v = corners_[i][k];
+      if (v < 0) continue;
+      const size_t vi = static_cast<size_t>(v), slot = 4 * i + k;
+      const double wk = trust ? field_.uncovered[slot] : 1.0;
+      vertex_patches_[vi] += wk * field_.from_patches[slot];
+      vertex_env_[vi] += wk * field_.environment[slot];
+      w[vi] += wk;
+      all_p[vi] += field_.from_patches[slot];
+      all_e[vi] += field_.environment[slot];
+      all_w[vi] += 1.0;
+    }
+  for (size_t v = 0; v < vertices; ++v) {
+    if (w[v] > 0.0) {
+      vertex_patches_[v] /= w[v];
+      vertex_env_[v] /= w[v];
+    } else if (all_w[v] > 0.0) {
+      vertex_patches_[v] = all_p[v] / all_w[v];
+      vertex_env_[v] = all_e[v] / all_w[v];
+    }
+  }
   return field_.rays;
 }
 

@@ -39,11 +39,10 @@ class RadiosityDisplay {
   RadiosityDisplay(const PatchMesh& mesh, const Accel& accel, std::span<const Color> leaf_radiosity,
                    const DirectLights& lights, const EmitterSampler& emitters);
 
-  // Gathers the indirect field for two_pass display (indirect_field.h): n x n points per patch,
-  // `rays` rays each; first_bounce: rho times the direct irradiance per leaf where the leaf
+  // Gathers the indirect field for two_pass display (indirect_field.h): `rays` rays near each
+  // corner of each patch; first_bounce: rho times the direct irradiance per leaf where the leaf
   // values include it (else empty). Returns the rays traced.
-  uint64_t prepare_two_pass(int points, int rays, uint64_t seed,
-                            std::span<const Color> first_bounce);
+  uint64_t prepare_two_pass(int rays, uint64_t seed, std::span<const Color> first_bounce);
   const IndirectField& indirect_field() const { return field_; }
 
   // The radiance of a camera ray by the number k of diffuse reflections of its paths L D^k E

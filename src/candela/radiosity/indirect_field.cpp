@@ -68,14 +68,13 @@ Coverage leaf_coverage(const PatchMesh& mesh, const Accel& accel, int points, in
 IndirectField gather_indirect_field(const PatchMesh& mesh, const Accel& accel,
                                     const DirectLights& lights, const EmitterSampler& emitters,
                                     std::span<const Color> reflected,
-                                    std::span<const Color> first_bounce, int points, int rays,
-                                    uint64_t seed) {
+                                    std::span<const Color> first_bounce, int rays, uint64_t seed) {
   const size_t n = mesh.leaves().size();
   IndirectField out;
-  out.from_patches.assign(n, Color(0.0));
-  out.environment.assign(n, Color(0.0));
-  out.uncovered.assign(n, 0.0);
-  const int side = std::max(1, points), count = std::max(1, rays);
+  out.from_patches.assign(4 * n, Color(0.0));
+  out.environment.assign(4 * n, Color(0.0));
+  out.uncovered.assign(4 * n, 0.0);
+  const int count = std::max(1, rays);
   std::atomic<uint64_t> traced{0};
   std::atomic<int> covered{0};
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& r) {
@@ -84,12 +83,12 @@ IndirectField gather_indirect_field(const PatchMesh& mesh, const Accel& accel,
       const Element& e = mesh.element(mesh.leaves()[i]);
       Vec3 t1, t2;
       orthonormal_basis(e.normal, t1, t2);
-      Color patches(0.0), env(0.0), all_patches(0.0), all_env(0.0);
+      const auto corners = e.corners();
       int good = 0;
-      for (int p = 0; p < side * side; ++p) {
-        // The centre of stratum p (triangles fold the square, element.h).
-        const Vec2 u((p % side + 0.5) / side, (p / side + 0.5) / side);
-        const Vec3 x = e.sample(u);
+      for (int p = 0; p < e.corner_count(); ++p) {
+        // Near corner p, kCornerInset of the way to the centroid.
+        const Vec3 x = corners[static_cast<size_t>(p)] +
+                       kCornerInset * (e.centroid - corners[static_cast<size_t>(p)]);
         const auto pattern = static_cast<uint32_t>(hash_combine(seed, hash_combine(i, p)));
         Color hp(0.0), he(0.0);
         int back = 0;
@@ -121,26 +120,14 @@ IndirectField gather_indirect_field(const PatchMesh& mesh, const Accel& accel,
                 rho * direct_irradiance_at(accel, lights, emitters, h->p, n2, u_pick, un, &local);
         }
         // Cosine sampling: H = pi E[L]; L = (B - E) / pi at patches.
-        hp /= static_cast<double>(count);
-        he *= kPi / static_cast<double>(count);
-        all_patches += hp;
-        all_env += he;
-        if (back <= kCoveredBackFraction * count) {
-          patches += hp;
-          env += he;
-          ++good;
-        }
+        const size_t slot = 4 * i + static_cast<size_t>(p);
+        out.from_patches[slot] = hp / static_cast<double>(count);
+        out.environment[slot] = he * (kPi / static_cast<double>(count));
+        const bool ok = back <= kCoveredBackFraction * count;
+        out.uncovered[slot] = ok ? 1.0 : 0.0;
+        good += ok;
       }
-      const int total = side * side;
-      if (good > 0) {
-        out.from_patches[i] = patches / static_cast<double>(good);
-        out.environment[i] = env / static_cast<double>(good);
-      } else {
-        out.from_patches[i] = all_patches / static_cast<double>(total);
-        out.environment[i] = all_env / static_cast<double>(total);
-        ++covered;
-      }
-      out.uncovered[i] = static_cast<double>(good) / total;
+      if (good == 0) ++covered;
     }
     traced += local;
   });

@@ -10,8 +10,12 @@
 //   H_patch(x) = pi * mean over cosine-distributed rays from x of (B - E)(hit) / pi
 //   H_env(x)   = pi * mean of the environment radiance of the rays that escape
 //
-// (cosine sampling: E = integral L cos dw = pi E[L], pdf cos / pi). One bounce further (as
-// photon mapping's final gather, Jensen 2001 section 9.3, and the issue's "do not trust the
+// (cosine sampling: E = integral L cos dw = pi E[L], pdf cos / pi), estimated near each corner of
+// each patch (kCornerInset of the way to its centroid) with `rays` rays, so that the display's
+// vertex values are the field AT the vertex (the mean of its patches' near-corner estimates),
+// not a mean over the patches around it: bilinear interpolation between them is then
+// second-order accurate, also at a contact edge, where a vertex mean would blur. One bounce further
+// (as photon mapping's final gather, Jensen 2001 section 9.3, and the issue's "do not trust the
 // solution close to the gather point"): at each hit y on patch P the flat first bounce of the
 // solution, rho_P (D + F E)_P, is replaced by rho_P times the direct irradiance at y itself
 // (one next-event sample, direct_irradiance_at), so a penumbra or a contact shadow across P is
@@ -34,11 +38,13 @@
 namespace candela {
 
 inline constexpr double kCoveredBackFraction = 0.9;
+inline constexpr double kCornerInset = 0.2;
 
+// Per leaf and corner (index 4 leaf + corner; triangles use 3).
 struct IndirectField {
-  std::vector<Color> from_patches;  // per leaf: H_patch (W/m^2), the paths L D D+ at the patch
-  std::vector<Color> environment;   // per leaf: H_env, the paths L D from the environment
-  std::vector<double> uncovered;    // per leaf: fraction of its points not covered
+  std::vector<Color> from_patches;  // H_patch (W/m^2), the paths L D D+ at the patch
+  std::vector<Color> environment;   // H_env, the paths L D from the environment
+  std::vector<double> uncovered;    // 1 where the point is not covered, else 0
   uint64_t rays = 0;
   int covered_leaves = 0;  // leaves with no uncovered point
 };
@@ -56,13 +62,12 @@ struct Coverage {
 Coverage leaf_coverage(const PatchMesh& mesh, const Accel& accel, int points, int rays,
                        uint64_t seed);
 
-// `reflected`: B - E per leaf. points: n of the n x n points per patch; rays per point.
+// `reflected`: B - E per leaf; rays per corner point.
 // first_bounce: b1 = rho (D + F E) per leaf where `reflected` includes it; empty: the flat
 // values are used as they are (light path expressions that leave out L D at the hit).
 IndirectField gather_indirect_field(const PatchMesh& mesh, const Accel& accel,
                                     const DirectLights& lights, const EmitterSampler& emitters,
                                     std::span<const Color> reflected,
-                                    std::span<const Color> first_bounce, int points, int rays,
-                                    uint64_t seed);
+                                    std::span<const Color> first_bounce, int rays, uint64_t seed);
 
 }  // namespace candela

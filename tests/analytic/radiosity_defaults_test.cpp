@@ -45,7 +45,7 @@ void check_defaults(const std::string& path, bool drop_spp) {
   auto scene = std::make_unique<Scene>(load_scene(path));
   scene->camera.width = scene->camera.height = size;
   scene->render.integrator = "radiosity";
-  if (drop_spp) scene->render.spp = 0;
+  if (drop_spp) scene->render.spp.reset();
   if (const char* sets = std::getenv("CANDELA_RADIOSITY_DEFAULTS_SET")) {
     std::stringstream ss(sets);
     for (std::string s; std::getline(ss, s, ';');)

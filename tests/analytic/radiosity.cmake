@@ -3,3 +3,5 @@
 candela_add_test(radiosity_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_test.cpp)
 # Issue 18: radiosity at its default settings against Tungsten's render of Bitterli's Cornell box.
 candela_add_test(radiosity_defaults_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_defaults_test.cpp)
+# Issue 18: the energy books balance with every form-factor method; the matrix is reciprocal.
+candela_add_test(radiosity_energy_test ${CMAKE_CURRENT_LIST_DIR}/radiosity_energy_test.cpp)

@@ -122,6 +122,20 @@ void HierarchicalRadiosity::index_links() {
   link_begin_.assign(mesh_.elements().size() + 1, 0);
   for (const HierarchicalLink& l : links_) ++link_begin_[static_cast<size_t>(l.receiver) + 1];
   for (size_t i = 1; i < link_begin_.size(); ++i) link_begin_[i] += link_begin_[i - 1];
+  // A leaf's links and its ancestors' cover its hemisphere at most once: sum F <= 1 (Cohen &
+  // Wallace 1993 eq. 4.3, the rows of a closed enclosure sum to 1). Unoccluded estimates of an
+  // enclosure with occluders (form_factors analytic) count hidden surfaces too and exceed it,
+  // which would make the system gain energy; the leaf's gathered irradiance is scaled by
+  // 1 / max(1, sum F), as a row of the matrix would be normalised.
+  leaf_scale_.assign(mesh_.elements().size(), 1.0);
+  for (int leaf : mesh_.leaves()) {
+    double f = 0.0;
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        f += links_[l].form_factor;
+    leaf_scale_[static_cast<size_t>(leaf)] = 1.0 / std::max(1.0, f);
+  }
 }
 
 Color HierarchicalRadiosity::gather(int e) const {
@@ -138,7 +152,7 @@ Color HierarchicalRadiosity::push_pull(int e, const Color& h_down, double& max_c
   const Color h = h_down + H_gather_[i];
   Color b;
   if (el.first_child < 0) {
-    H_leaf_[i] = h + H_direct_[i];
+    H_leaf_[i] = leaf_scale_[i] * h + H_direct_[i];
     b = mesh_.exitance()[i] + mesh_.reflectance()[i] * H_leaf_[i];
     max_change = std::max(max_change, max_component(glm::abs(b - B_[i])));
   } else {
@@ -305,9 +319,15 @@ EnergyBalance HierarchicalRadiosity::energy_balance() const {
     e.absorbed += a * (Color(1.0) - mesh_.reflectance()[i]) * H_leaf_[i];
     leaving += a * B_[i];
   }
-  for (const HierarchicalLink& l : links_)
-    delivered += mesh_.element(l.receiver).area * static_cast<double>(l.form_factor) *
-                 B_[static_cast<size_t>(l.source)];
+  // What the links deliver: per leaf, its (scaled) share of its own and its ancestors' links.
+  for (int leaf : mesh_.leaves()) {
+    Color h(0.0);
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        h += static_cast<double>(links_[l].form_factor) * B_[static_cast<size_t>(links_[l].source)];
+    delivered += mesh_.element(leaf).area * leaf_scale_[static_cast<size_t>(leaf)] * h;
+  }
   e.escaped = glm::max(Color(0.0), leaving - delivered);
   return e;
 }

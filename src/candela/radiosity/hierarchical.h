@@ -100,7 +100,9 @@ class HierarchicalRadiosity {
   const GaussRule* rule_;  // the receiver's quadrature for link form factors
   std::vector<Color> B_, H_gather_, H_direct_, H_leaf_;
   std::vector<HierarchicalLink> links_;
-  std::vector<size_t> link_begin_;  // CSR by receiver: links of e are [begin[e], begin[e+1])
+  std::vector<size_t> link_begin_;
+  std::vector<double> leaf_scale_;  // per element: 1 / max(1, sum of F over a leaf's links)  // CSR
+                                    // by receiver: links of e are [begin[e], begin[e+1])
 };
 
 }  // namespace candela

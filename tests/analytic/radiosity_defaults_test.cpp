@@ -40,7 +40,8 @@ int render_size() {
 void check_defaults(const std::string& path, bool drop_spp) {
   if (!std::filesystem::exists(path) || !std::filesystem::exists(kReference))
     GTEST_SKIP() << "the Bitterli Cornell box is not on this machine";
-  set_log_level(std::getenv("CANDELA_RADIOSITY_DEFAULTS_MAP") ? LogLevel::kInfo : LogLevel::kWarning);
+  set_log_level(std::getenv("CANDELA_RADIOSITY_DEFAULTS_MAP") ? LogLevel::kInfo
+                                                              : LogLevel::kWarning);
   const int size = render_size();
   auto scene = std::make_unique<Scene>(load_scene(path));
   scene->camera.width = scene->camera.height = size;
@@ -75,7 +76,8 @@ void check_defaults(const std::string& path, bool drop_spp) {
       for (int i = 0; i < size; ++i) {
         const double a = luminance(film.pixel(i, j)), b = luminance(reference.at(i, j));
         const double e = b > 0.0 ? (a - b) / b : 0.0;  // red: too bright, blue: too dark
-        error.set(i, j, Color(std::clamp(0.5 + 5 * e, 0.0, 1.0), 0.5, std::clamp(0.5 - 5 * e, 0.0, 1.0)));
+        error.set(i, j,
+                  Color(std::clamp(0.5 + 5 * e, 0.0, 1.0), 0.5, std::clamp(0.5 - 5 * e, 0.0, 1.0)));
       }
     write_image("/tmp/rad/error.png", error);
     for (int y = 0; y < size; y += 4) {

@@ -94,10 +94,11 @@ TEST(RadiosityEnergy, EnforcedReciprocityKeepsRowSums) {
     for (int i = 0; i < F.n; ++i) target.push_back(std::min(1.0, F.row_sum(i)));
     const double before = reciprocity_error(F, area);
     const ReciprocityResult r = enforce_reciprocity(F, area);
+    const double after = reciprocity_error(F, area);
     std::printf("method %d: asymmetry %.3g -> %.3g, %d iterations\n", static_cast<int>(m), before,
-                r.asymmetry_after, r.iterations);
-    EXPECT_LT(r.asymmetry_after, 1e-6);  // float storage
-    EXPECT_DOUBLE_EQ(reciprocity_error(F, area), r.asymmetry_after);
+                after, r.iterations);
+    EXPECT_LT(after, 1e-6);  // float storage
+    EXPECT_DOUBLE_EQ(r.asymmetry_before, before);
     for (int i = 0; i < F.n; ++i) EXPECT_NEAR(F.row_sum(i), target[static_cast<size_t>(i)], 1e-5);
   }
   set_log_level(LogLevel::kInfo);

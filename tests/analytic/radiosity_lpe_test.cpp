@@ -101,7 +101,7 @@ TEST(RadiosityLpe, DisjointLayersSumToTheImageInEveryDisplayMode) {
       test::read_text(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell_box.json");
   const std::vector<std::pair<std::string, std::string>> layers = {
       {"emitted", "L E"}, {"direct", "L D E"}, {"two", "L D D E"}, {"more", "L D D D+ E"}};
-  for (const char* mode : {"flat", "smooth", "final_gather"}) {
+  for (const char* mode : {"flat", "smooth", "final_gather", "two_pass"}) {
     const Rendered r =
         render_lpe(cornell, "radiosity", "", layers,
                    {fmt::format("radiosity.display={}", mode), "radiosity.patches=300",

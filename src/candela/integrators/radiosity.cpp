@@ -248,8 +248,8 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
       const ReciprocityResult rr = enforce_reciprocity(F, area);
       log_info(
           "radiosity: reciprocity enforced in {:.2f} s ({} scaling iterations): asymmetry "
-          "max|A_i F_ij - A_j F_ji| / max A_i F_ij {:.3g} -> {:.3g}, row sums kept to {:.2g}",
-          rr.seconds, rr.iterations, rr.asymmetry_before, rr.asymmetry_after, rr.row_error);
+          "max|A_i F_ij - A_j F_ji| / max A_i F_ij was {:.3g}, row sums kept to {:.2g}",
+          rr.seconds, rr.iterations, rr.asymmetry_before, rr.row_error);
       stats_.form_factor_s += rr.seconds;
     }
     for (float f : F.f) stats_.links += f != 0.0f;

@@ -3,7 +3,9 @@
 // factors between them are computed by the hemicube, by ray casting or in closed form, the
 // system B_i = E_i + rho_i sum_k F_ik B_k is solved (Jacobi, Gauss-Seidel, progressive
 // shooting), or hierarchically (Hanrahan, Salzman & Aupperle 1991) where a full matrix would not
-// fit, and the image is rendered from the patch radiosities: flat, smooth or by a final gather.
+// fit, and the image is rendered from the patch radiosities: flat, smooth, by a final gather, or
+// (the default) two-pass: direct light per pixel, the indirect part interpolated (display.h).
+// The matrix is made reciprocal (radiosity/reciprocity.h) so that energy balances.
 // Light paths L D* E. Point, spot, directional and environment lights shoot their direct
 // illumination onto the patches first; materials reflect with their diffuse coefficient k_d.
 //

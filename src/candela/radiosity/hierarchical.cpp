@@ -123,11 +123,15 @@ void HierarchicalRadiosity::index_links() {
   for (const HierarchicalLink& l : links_) ++link_begin_[static_cast<size_t>(l.receiver) + 1];
   for (size_t i = 1; i < link_begin_.size(); ++i) link_begin_[i] += link_begin_[i - 1];
   // A leaf's links and its ancestors' cover its hemisphere at most once: sum F <= 1 (Cohen &
-  // Wallace 1993 eq. 4.3, the rows of a closed enclosure sum to 1). Unoccluded estimates of an
-  // enclosure with occluders (form_factors analytic) count hidden surfaces too and exceed it,
-  // which would make the system gain energy; the leaf's gathered irradiance is scaled by
-  // 1 / max(1, sum F), as a row of the matrix would be normalised.
+  // Wallace 1993 eq. 4.3, the rows of a closed enclosure sum to 1). Unoccluded links
+  // (visibility_rays 0, form_factors analytic) of an enclosure with occluders count hidden
+  // surfaces too and exceed it by far, which makes the system gain energy (the Cornell box with
+  // its boxes diverged); there the leaf's gathered irradiance is scaled by 1 / max(1, sum F), as
+  // a row of the matrix would be normalised. Links with visibility are left as they are: their
+  // sums exceed 1 only by the quadrature error of neighbouring elements, which the scaling would
+  // turn into a loss.
   leaf_scale_.assign(mesh_.elements().size(), 1.0);
+  if (options_.visibility_rays > 0) return;
   for (int leaf : mesh_.leaves()) {
     double f = 0.0;
     for (int e = leaf; e >= 0; e = mesh_.element(e).parent)

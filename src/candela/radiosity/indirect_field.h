@@ -1,11 +1,9 @@
-// The smooth part of the two-pass display (display.h, `two_pass`): per patch, the irradiance
-// that arrives from the solution's reflected radiosity, gathered at points of the patch that are
-// not covered by other geometry. The display computes the direct light of emitters and point
-// lights exactly per pixel and takes only this indirect irradiance from the patches, which is
-// smooth (the progressive multi-pass method of Chen, Rushmeier, Miller & Turner 1991, "A
-// Progressive Multi-Pass Method for Global Illumination", section 3: direct light per pixel,
-// indirect from a coarse radiosity solution; Ward's irradiance interpolation rests on the same
-// smoothness).
+// The smooth part of the two-pass display (display.h, `two_pass`): the irradiance that arrives
+// from the solution's reflected radiosity, gathered near the corners of every patch. The display
+// computes the direct light of emitters and point lights exactly per pixel and takes only this
+// indirect irradiance from the patches, which is smooth (Chen, Rushmeier, Miller & Turner 1991,
+// "A Progressive Multi-Pass Method for Global Illumination", section 3: direct light per pixel,
+// indirect from a coarse radiosity solution).
 //
 //   H_patch(x) = pi * mean over cosine-distributed rays from x of (B - E)(hit) / pi
 //   H_env(x)   = pi * mean of the environment radiance of the rays that escape
@@ -14,17 +12,20 @@
 // each patch (kCornerInset of the way to its centroid) with `rays` rays, so that the display's
 // vertex values are the field AT the vertex (the mean of its patches' near-corner estimates),
 // not a mean over the patches around it: bilinear interpolation between them is then
-// second-order accurate, also at a contact edge, where a vertex mean would blur. One bounce further
-// (as photon mapping's final gather, Jensen 2001 section 9.3, and the issue's "do not trust the
-// solution close to the gather point"): at each hit y on patch P the flat first bounce of the
-// solution, rho_P (D + F E)_P, is replaced by rho_P times the direct irradiance at y itself
-// (one next-event sample, direct_irradiance_at), so a penumbra or a contact shadow across P is
-// seen where it is:  (B - E)(y) = max(0, (B - E)_P - b1_P) + rho_P E_direct(y). Each patch is
-// sampled at n x n stratified points with `rays` rays each. A point whose rays see almost only the
-// back faces of geometry (more than kCoveredBackFraction of them) lies inside a closed object -- a
-// floor under a box -- and is left out: a patch's value is the mean over its uncovered points,
-// and its weight in the vertex interpolation the uncovered fraction, so a contact edge
-// through a patch neither darkens nor brightens its visible part.
+// second-order accurate, also along a contact edge, where a vertex mean would blur.
+//
+// One bounce further (as photon mapping's final gather, Jensen 2001 section 9.3; the issue's "do
+// not trust the solution close to the gather point"): at each hit y on patch P the flat first
+// bounce of the solution, b1_P = rho_P (D + F E)_P, is replaced by rho_P times the direct
+// irradiance at y itself (one next-event sample, direct_irradiance_at), so a penumbra or a
+// contact shadow across P is seen where it is:
+//   (B - E)(y) = max(0, (B - E)_P - b1_P) + rho_P E_direct(y)
+// (interpolating the first term at y like `smooth` instead was measured: no better).
+//
+// A point whose rays see almost only the back faces of geometry (more than kCoveredBackFraction
+// of them) lies inside a closed object -- a floor under a box -- and is left out of its vertex's
+// mean, so a contact edge neither darkens nor brightens the visible side. leaf_coverage applies
+// the same test to the solution: a patch is sampled where it is not covered.
 #pragma once
 
 #include <cstdint>

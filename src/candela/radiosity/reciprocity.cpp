@@ -29,20 +29,29 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
   const auto t0 = std::chrono::steady_clock::now();
   ReciprocityResult result;
   const size_t n = static_cast<size_t>(F.n);
-  result.asymmetry_before = reciprocity_error(F, area);
   // Targets t_i = min(row sum, 1), times A_i.
   std::vector<double> target(n);
   tbb::parallel_for(size_t(0), n, [&](size_t i) {
     target[i] = area[i] * std::min(1.0, F.row_sum(static_cast<int>(i)));
   });
-  // 1. G = (A F + (A F)^T) / 2, in F's storage (upper and lower triangle at once).
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
-    for (size_t j = i + 1; j < n; ++j) {
-      const double g = 0.5 * (area[i] * F.f[i * n + j] + area[j] * F.f[j * n + i]);
-      F.f[i * n + j] = F.f[j * n + i] = static_cast<float>(g);
-    }
-    F.f[i * n + i] = 0.0f;
+  // 1. G = (A F + (A F)^T) / 2, in F's storage (upper and lower triangle at once), in 64 x 64
+  // tiles for the transposed reads; the asymmetry before on the way.
+  constexpr size_t kTile = 64;
+  const size_t tiles = (n + kTile - 1) / kTile;
+  std::vector<double> worst(tiles, 0.0), largest(tiles, 0.0);
+  tbb::parallel_for(size_t(0), tiles, [&](size_t ti) {
+    for (size_t tj = ti; tj < tiles; ++tj)
+      for (size_t i = ti * kTile; i < std::min(n, (ti + 1) * kTile); ++i)
+        for (size_t j = std::max(tj * kTile, i + 1); j < std::min(n, (tj + 1) * kTile); ++j) {
+          const double a = area[i] * F.f[i * n + j], b = area[j] * F.f[j * n + i];
+          worst[ti] = std::max(worst[ti], std::abs(a - b));
+          largest[ti] = std::max(largest[ti], std::max(a, b));
+          F.f[i * n + j] = F.f[j * n + i] = static_cast<float>(0.5 * (a + b));
+        }
+    for (size_t i = ti * kTile; i < std::min(n, (ti + 1) * kTile); ++i) F.f[i * n + i] = 0.0f;
   });
+  const double l = tiles ? *std::max_element(largest.begin(), largest.end()) : 0.0;
+  result.asymmetry_before = l > 0.0 ? *std::max_element(worst.begin(), worst.end()) / l : 0.0;
   // 2. Symmetric Sinkhorn scaling (Knight 2008 section 5): d_i <- d_i sqrt(t_i / r_i).
   std::vector<double> d(n, 1.0), r(n);
   for (size_t i = 0; i < n; ++i)
@@ -76,7 +85,6 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
     if (area[i] > 0.0)
       result.row_error = std::max(result.row_error,
                                   std::abs(F.row_sum(static_cast<int>(i)) - target[i] / area[i]));
-  result.asymmetry_after = reciprocity_error(F, area);
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

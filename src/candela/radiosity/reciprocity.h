@@ -29,7 +29,7 @@ namespace candela {
 
 struct ReciprocityResult {
   double asymmetry_before = 0.0;  // max_ij |A_i F_ij - A_j F_ji| / max_ij A_i F_ij
-  double asymmetry_after = 0.0;
+  // After: float rounding by construction (reciprocity_error measures it; the tests do).
   double row_error = 0.0;  // max_i |sum_j F_ij - t_i| after the scaling
   int iterations = 0;
   double seconds = 0.0;
@@ -37,7 +37,7 @@ struct ReciprocityResult {
 
 // Makes F reciprocal in place as above. `area`: A_i per patch.
 ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const double> area,
-                                      int max_iterations = 200, double tolerance = 1e-7);
+                                      int max_iterations = 200, double tolerance = 1e-6);
 
 // max_ij |A_i F_ij - A_j F_ji| / max_ij A_i F_ij.
 double reciprocity_error(const FormFactorMatrix& F, std::span<const double> area);

@@ -15,6 +15,8 @@ namespace candela {
 
 namespace {
 
+constexpr double kLinkSumSlack = 0.25;
+
 // Signed distances of a's corners from b's plane: whether any is in front, whether all are.
 struct PlaneSide {
   bool any_front = false, all_front = true;
@@ -126,10 +128,10 @@ void HierarchicalRadiosity::index_links() {
   // Wallace 1993 eq. 4.3, the rows of a closed enclosure sum to 1). Unoccluded links
   // (visibility_rays 0, form_factors analytic) of an enclosure with occluders count hidden
   // surfaces too and exceed it by far, which makes the system gain energy (the Cornell box with
-  // its boxes diverged); there the leaf's gathered irradiance is scaled by 1 / max(1, sum F), as
-  // a row of the matrix would be normalised. Links with visibility are left as they are: their
-  // sums exceed 1 only by the quadrature error of neighbouring elements, which the scaling would
-  // turn into a loss.
+  // its boxes diverged); there the gathered irradiance of a leaf whose sum exceeds 1 by more
+  // than kLinkSumSlack is scaled by 1 / sum F, as a row of the matrix would be normalised. Links
+  // with visibility are left as they are: their sums exceed 1 only by the quadrature error of
+  // neighbouring elements, which the scaling would turn into a loss.
   leaf_scale_.assign(mesh_.elements().size(), 1.0);
   if (options_.visibility_rays > 0) return;
   for (int leaf : mesh_.leaves()) {
@@ -138,7 +140,10 @@ void HierarchicalRadiosity::index_links() {
       for (size_t l = link_begin_[static_cast<size_t>(e)];
            l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
         f += links_[l].form_factor;
-    leaf_scale_[static_cast<size_t>(leaf)] = 1.0 / std::max(1.0, f);
+    // Up to kLinkSumSlack above 1 is taken as the links' own error near edges (coarse links
+    // give every leaf below their receiver its average form factor; with a slack of 0.05 the
+    // refined closed-box tests lost up to 6 %), not hidden surfaces.
+    if (f > 1.0 + kLinkSumSlack) leaf_scale_[static_cast<size_t>(leaf)] = 1.0 / f;
   }
 }
 

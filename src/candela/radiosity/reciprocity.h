@@ -37,7 +37,7 @@ struct ReciprocityResult {
 
 // Makes F reciprocal in place as above. `area`: A_i per patch.
 ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const double> area,
-                                      int max_iterations = 200, double tolerance = 1e-6);
+                                      int max_iterations = 200, double tolerance = 1e-7);
 
 // max_ij |A_i F_ij - A_j F_ji| / max_ij A_i F_ij.
 double reciprocity_error(const FormFactorMatrix& F, std::span<const double> area);

@@ -72,6 +72,9 @@ void BM_RadiosityCornell(benchmark::State& state, const char* method) {
     scene.render.integrator = "radiosity";
     apply_setting_override(scene, fmt::format("radiosity.method={}", method));
     apply_setting_override(scene, fmt::format("radiosity.patches={}", patches));
+    // The solve alone, as before the two_pass display (whose indirect field is 2 x 4 x 256 rays
+    // per patch, measured by the render, not here).
+    apply_setting_override(scene, "radiosity.display=smooth");
     reset_peak_rss();
     const double rss_before = peak_rss_mb();
     check_integrator_settings(scene);

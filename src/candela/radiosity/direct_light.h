@@ -64,7 +64,7 @@ class EmitterSampler {
 
 // Irradiance at p (unit normal n) from the point, spot and directional lights (exactly, one shadow
 // ray each) plus one next-event sample of the emitters (picked by power, then uniformly by area,
-// from u_pick and u_point): E = L_e cos_x cos_y / (d^2 pdf_area) (Shirley & Wang 1996).
+// from u_pick and u_point): E = L_e cos_x cos_y / (d^2 pdf_area) (Shirley, Wang & Zimmerman 1996).
 Color direct_irradiance_at(const Accel& accel, const DirectLights& lights,
                            const EmitterSampler& emitters, const Vec3& p, const Vec3& n,
                            double u_pick, const Vec2& u_point, uint64_t* rays);

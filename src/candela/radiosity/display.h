@@ -14,7 +14,7 @@
 //                 of the emitters per camera sample, point/spot/directional lights exactly), plus
 //                 rho/pi times the INDIRECT irradiance interpolated from vertex values as in
 //                 smooth, each patch's gathered at its uncovered points (indirect_field.h; Chen,
-//                 Rushmeier, Miller & Turner 1991 section 3): shadows and contact edges are as
+//                 Rushmeier, Miller & Turner 1991): shadows and contact edges are as
 //                 sharp as the pixel samples, and only the smooth indirect part is meshed.
 #pragma once
 

@@ -125,7 +125,7 @@ void HierarchicalRadiosity::index_links() {
   for (const HierarchicalLink& l : links_) ++link_begin_[static_cast<size_t>(l.receiver) + 1];
   for (size_t i = 1; i < link_begin_.size(); ++i) link_begin_[i] += link_begin_[i - 1];
   // A leaf's links and its ancestors' cover its hemisphere at most once: sum F <= 1 (Cohen &
-  // Wallace 1993 eq. 4.3, the rows of a closed enclosure sum to 1). Unoccluded links
+  // Wallace 1993 chapter 4, the rows of a closed enclosure sum to 1). Unoccluded links
   // (visibility_rays 0, form_factors analytic) of an enclosure with occluders count hidden
   // surfaces too and exceed it by far, which makes the system gain energy (the Cornell box with
   // its boxes diverged); there the gathered irradiance of a leaf whose sum exceeds 1 by more

@@ -2,7 +2,7 @@
 // from the solution's reflected radiosity, gathered near the corners of every patch. The display
 // computes the direct light of emitters and point lights exactly per pixel and takes only this
 // indirect irradiance from the patches, which is smooth (Chen, Rushmeier, Miller & Turner 1991,
-// "A Progressive Multi-Pass Method for Global Illumination", section 3: direct light per pixel,
+// "A Progressive Multi-Pass Method for Global Illumination": direct light per pixel,
 // indirect from a coarse radiosity solution).
 //
 //   H_patch(x) = pi * mean over cosine-distributed rays from x of (B - E)(hit) / pi
@@ -14,7 +14,7 @@
 // not a mean over the patches around it: bilinear interpolation between them is then
 // second-order accurate, also along a contact edge, where a vertex mean would blur.
 //
-// One bounce further (as photon mapping's final gather, Jensen 2001 section 9.3; the issue's "do
+// One bounce further (as photon mapping's final gather, Jensen 2001 chapter 9; the issue's "do
 // not trust the solution close to the gather point"): at each hit y on patch P the flat first
 // bounce of the solution, b1_P = rho_P (D + F E)_P, is replaced by rho_P times the direct
 // irradiance at y itself (one next-event sample, direct_irradiance_at), so a penumbra or a

@@ -52,7 +52,7 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
   });
   const double l = tiles ? *std::max_element(largest.begin(), largest.end()) : 0.0;
   result.asymmetry_before = l > 0.0 ? *std::max_element(worst.begin(), worst.end()) / l : 0.0;
-  // 2. Symmetric Sinkhorn scaling (Knight 2008 section 5): d_i <- d_i sqrt(t_i / r_i).
+  // 2. Symmetric Sinkhorn scaling (Knight 2008, the symmetric case): d_i <- d_i sqrt(t_i / r_i).
   std::vector<double> d(n, 1.0), r(n);
   for (size_t i = 0; i < n; ++i)
     if (!(target[i] > 0.0)) d[i] = 0.0;  // a row of zeros stays zero, and so its column

@@ -1,4 +1,4 @@
-// Reciprocity of the form-factor matrix, A_i F_ij = A_j F_ji (Cohen & Wallace 1993 eq. 4.4),
+// Reciprocity of the form-factor matrix, A_i F_ij = A_j F_ji (Cohen & Wallace 1993 chapter 4),
 // enforced after any method computed it. Every estimate breaks it: the hemicube samples one
 // point of patch i (its centre) and sees j at the resolution of its cells, ray casting is noisy
 // and the analytic rule integrates F(x -> j) over i with a finite quadrature. Energy then does
@@ -14,9 +14,9 @@
 //                                              two estimates of the same exchange;
 //   2. G <- D G D, D = diag(d) with d_i found by the symmetric Sinkhorn iteration
 //      d_i <- d_i sqrt(t_i / r_i), r_i = d_i (G d)_i  (Knight 2008, "The Sinkhorn-Knopp
-//      algorithm: convergence and applications", section 5: the symmetric scaling), so the rows
-//      of D G D sum to A_i t_i with t_i = min(s_i, 1) (a patch sends at most all its power; the
-//      unoccluded analytic rows of an enclosure with occluders may exceed 1);
+//      algorithm: convergence and applications", SIAM J. Matrix Anal. Appl. 30: the symmetric
+//      case), so the rows of D G D sum to A_i t_i with t_i = min(s_i, 1) (a patch sends at most all
+//      its power; the unoccluded analytic rows of an enclosure with occluders may exceed 1);
 //   3. F_ij = (D G D)_ij / A_i,  reciprocal by construction, rows summing to t_i.
 // Closed enclosures keep rows of 1, open scenes their measured escape fractions.
 #pragma once

@@ -3,7 +3,9 @@
 // factors between them are computed by the hemicube, by ray casting or in closed form, the
 // system B_i = E_i + rho_i sum_k F_ik B_k is solved (Jacobi, Gauss-Seidel, progressive
 // shooting), or hierarchically (Hanrahan, Salzman & Aupperle 1991) where a full matrix would not
-// fit, and the image is rendered from the patch radiosities: flat, smooth or by a final gather.
+// fit, and the image is rendered from the patch radiosities: flat, smooth, by a final gather, or
+// (the default) two-pass: direct light per pixel, the indirect part interpolated (display.h).
+// The matrix is made reciprocal (radiosity/reciprocity.h) so that energy balances.
 // Light paths L D* E. Point, spot, directional and environment lights shoot their direct
 // illumination onto the patches first; materials reflect with their diffuse coefficient k_d.
 //
@@ -13,7 +15,8 @@
 //
 // Settings (render.radiosity): method, form_factors, solver, patches, patch_area, hemicube_res,
 // hemicube_points, raycast_samples, quadrature_order, visibility_rays, bf_epsilon, tolerance,
-// max_iterations, direct_samples, display, final_gather, export. docs/INTEGRATORS.md documents
+// max_iterations, direct_samples, display, final_gather, indirect_points, indirect_rays,
+// reciprocal, export. docs/INTEGRATORS.md documents
 // them.
 #pragma once
 
@@ -67,6 +70,11 @@ class RadiosityIntegrator : public Integrator {
   std::span<const Color> leaf_radiosity() const { return leaf_radiosity_; }
   const RadiosityDisplay& display() const { return *display_; }
   DisplayMode display_mode() const { return mode_; }
+  // final_gather and two_pass: direct light per pixel, so a displayed patch value stands for
+  // one more diffuse reflection (light path expressions).
+  bool gathers() const {
+    return mode_ == DisplayMode::kFinalGather || mode_ == DisplayMode::kTwoPass;
+  }
 
  private:
   // Fills lpe_leaf_radiosity_ from leaf_radiosity_ (B) and the leaves' emission E.

@@ -15,6 +15,8 @@ namespace candela {
 
 namespace {
 
+constexpr double kLinkSumSlack = 0.25;
+
 // Signed distances of a's corners from b's plane: whether any is in front, whether all are.
 struct PlaneSide {
   bool any_front = false, all_front = true;
@@ -122,6 +124,27 @@ void HierarchicalRadiosity::index_links() {
   link_begin_.assign(mesh_.elements().size() + 1, 0);
   for (const HierarchicalLink& l : links_) ++link_begin_[static_cast<size_t>(l.receiver) + 1];
   for (size_t i = 1; i < link_begin_.size(); ++i) link_begin_[i] += link_begin_[i - 1];
+  // A leaf's links and its ancestors' cover its hemisphere at most once: sum F <= 1 (Cohen &
+  // Wallace 1993 chapter 4, the rows of a closed enclosure sum to 1). Unoccluded links
+  // (visibility_rays 0, form_factors analytic) of an enclosure with occluders count hidden
+  // surfaces too and exceed it by far, which makes the system gain energy (the Cornell box with
+  // its boxes diverged); there the gathered irradiance of a leaf whose sum exceeds 1 by more
+  // than kLinkSumSlack is scaled by 1 / sum F, as a row of the matrix would be normalised. Links
+  // with visibility are left as they are: their sums exceed 1 only by the quadrature error of
+  // neighbouring elements, which the scaling would turn into a loss.
+  leaf_scale_.assign(mesh_.elements().size(), 1.0);
+  if (options_.visibility_rays > 0) return;
+  for (int leaf : mesh_.leaves()) {
+    double f = 0.0;
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        f += links_[l].form_factor;
+    // Up to kLinkSumSlack above 1 is taken as the links' own error near edges (coarse links
+    // give every leaf below their receiver its average form factor; with a slack of 0.05 the
+    // refined closed-box tests lost up to 6 %), not hidden surfaces.
+    if (f > 1.0 + kLinkSumSlack) leaf_scale_[static_cast<size_t>(leaf)] = 1.0 / f;
+  }
 }
 
 Color HierarchicalRadiosity::gather(int e) const {
@@ -138,7 +161,7 @@ Color HierarchicalRadiosity::push_pull(int e, const Color& h_down, double& max_c
   const Color h = h_down + H_gather_[i];
   Color b;
   if (el.first_child < 0) {
-    H_leaf_[i] = h + H_direct_[i];
+    H_leaf_[i] = leaf_scale_[i] * h + H_direct_[i];
     b = mesh_.exitance()[i] + mesh_.reflectance()[i] * H_leaf_[i];
     max_change = std::max(max_change, max_component(glm::abs(b - B_[i])));
   } else {
@@ -279,6 +302,21 @@ std::vector<Color> HierarchicalRadiosity::leaf_radiosity() const {
   return b;
 }
 
+std::vector<Color> HierarchicalRadiosity::leaf_irradiance_from_emission() const {
+  std::vector<Color> h;
+  h.reserve(mesh_.leaves().size());
+  for (int leaf : mesh_.leaves()) {
+    Color sum(0.0);
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)  // the leaf and its ancestors
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        sum += static_cast<double>(links_[l].form_factor) *
+               mesh_.exitance()[static_cast<size_t>(links_[l].source)];
+    h.push_back(sum);
+  }
+  return h;
+}
+
 EnergyBalance HierarchicalRadiosity::energy_balance() const {
   EnergyBalance e;
   Color leaving(0.0), delivered(0.0);
@@ -290,9 +328,15 @@ EnergyBalance HierarchicalRadiosity::energy_balance() const {
     e.absorbed += a * (Color(1.0) - mesh_.reflectance()[i]) * H_leaf_[i];
     leaving += a * B_[i];
   }
-  for (const HierarchicalLink& l : links_)
-    delivered += mesh_.element(l.receiver).area * static_cast<double>(l.form_factor) *
-                 B_[static_cast<size_t>(l.source)];
+  // What the links deliver: per leaf, its (scaled) share of its own and its ancestors' links.
+  for (int leaf : mesh_.leaves()) {
+    Color h(0.0);
+    for (int e = leaf; e >= 0; e = mesh_.element(e).parent)
+      for (size_t l = link_begin_[static_cast<size_t>(e)];
+           l < link_begin_[static_cast<size_t>(e) + 1]; ++l)
+        h += static_cast<double>(links_[l].form_factor) * B_[static_cast<size_t>(links_[l].source)];
+    delivered += mesh_.element(leaf).area * leaf_scale_[static_cast<size_t>(leaf)] * h;
+  }
   e.escaped = glm::max(Color(0.0), leaving - delivered);
   return e;
 }

@@ -81,6 +81,9 @@ class HierarchicalRadiosity {
   // input (emission + direct light), absorbed (1 - rho) x the leaves' irradiance, escaped (what
   // leaves the patches minus what the links deliver).
   EnergyBalance energy_balance() const;
+  // Per leaf: the irradiance its links (and its ancestors') deliver from emission E alone, the
+  // direct light of emitters in the solution (for the two_pass display, display.h).
+  std::vector<Color> leaf_irradiance_from_emission() const;
 
  private:
   void refine(int r, int s, double eps, std::vector<HierarchicalLink>& out, uint64_t& evals,
@@ -97,7 +100,9 @@ class HierarchicalRadiosity {
   const GaussRule* rule_;  // the receiver's quadrature for link form factors
   std::vector<Color> B_, H_gather_, H_direct_, H_leaf_;
   std::vector<HierarchicalLink> links_;
-  std::vector<size_t> link_begin_;  // CSR by receiver: links of e are [begin[e], begin[e+1])
+  std::vector<size_t> link_begin_;
+  std::vector<double> leaf_scale_;  // per element: 1 / max(1, sum of F over a leaf's links)  // CSR
+                                    // by receiver: links of e are [begin[e], begin[e+1])
 };
 
 }  // namespace candela

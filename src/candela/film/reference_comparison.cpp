@@ -139,6 +139,19 @@ std::string describe_comparison(const ReferenceComparison& c, const std::string&
         what, b.tolerance.size, b.tolerance.size, b.failures, 3 * b.blocks,
         100 * b.tolerance.relative, b.tolerance.se_factor, 100 * w.relative_error(),
         100 * w.relative_se(), w.x0, w.y0, kChannels[w.channel], w.render, w.reference);
+    // The blocks outside, largest excess first (at most 8).
+    std::vector<RegionError> failed = b.failed;
+    std::sort(failed.begin(), failed.end(), [&](const RegionError& a, const RegionError& e) {
+      return a.excess(b.tolerance.relative, b.tolerance.se_factor) / a.reference >
+             e.excess(b.tolerance.relative, b.tolerance.se_factor) / e.reference;
+    });
+    for (size_t i = 0; i < std::min<size_t>(failed.size(), 8); ++i) {
+      const RegionError& e = failed[i];
+      out += fmt::format(
+          "{}:   outside: block ({}, {}) {}: {:.5f} vs {:.5f}, error {:+.2f} % (SE {:.2f} %)\n",
+          what, e.x0, e.y0, kChannels[e.channel], e.render, e.reference,
+          100 * (e.render - e.reference) / e.reference, 100 * e.relative_se());
+    }
   }
   return out;
 }

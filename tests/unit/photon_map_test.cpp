@@ -5,6 +5,7 @@
 
 #include <algorithm>
 
+#include "candela/core/parallel.h"
 #include "candela/core/rng.h"
 #include "candela/photon/photon_map.h"
 #include "candela/photon/point_grid.h"
@@ -38,7 +39,7 @@ TEST(PhotonMap, NearestEqualsBruteForce) {
     const int k = 1 + static_cast<int>(rng.next_u32() % 200);
     const double r = q % 3 == 0 ? 10.0 : 0.05 + 0.5 * rng.next_double();
     map.nearest(p, k, r, &tree);
-    nearest_brute_force(photons, p, k, r, &brute);
+    nearest_brute_force(map.photons(), p, k, r, &brute);
     ASSERT_EQ(tree.size(), brute.size()) << "query " << q;
     for (size_t i = 0; i < tree.size(); ++i) {
       // Both lists are sorted by (distance, index): random float positions do not tie.
@@ -50,6 +51,29 @@ TEST(PhotonMap, NearestEqualsBruteForce) {
   EXPECT_GT(compared, 10000);
 }
 
+// The map keeps its photons in the kd-tree's order: a permutation of the input that does not
+// depend on the number of threads building the tree.
+TEST(PhotonMap, TreeOrderIsAPermutationIndependentOfThreads) {
+  Pcg32 rng(9, 1);
+  std::vector<Photon> photons = random_photons(100000, rng);
+  for (size_t i = 0; i < photons.size(); ++i) photons[i].state = static_cast<int32_t>(i);
+  std::vector<int32_t> one, two;
+  {
+    ThreadLimit limit(1);
+    const PhotonMap map(photons);
+    for (const Photon& p : map.photons()) one.push_back(p.state);
+  }
+  {
+    ThreadLimit limit(2);
+    const PhotonMap map(photons);
+    for (const Photon& p : map.photons()) two.push_back(p.state);
+  }
+  EXPECT_EQ(one, two);
+  std::vector<int32_t> sorted = one;
+  std::sort(sorted.begin(), sorted.end());
+  for (size_t i = 0; i < sorted.size(); ++i) ASSERT_EQ(sorted[i], static_cast<int32_t>(i));
+}
+
 TEST(PhotonMap, WithinReturnsExactlyThePhotonsInTheRadius) {
   Pcg32 rng(8, 1);
   const std::vector<Photon> photons = random_photons(5000, rng);
@@ -59,7 +83,7 @@ TEST(PhotonMap, WithinReturnsExactlyThePhotonsInTheRadius) {
     const Vec3 p(rng.next_double() * 4 - 2, rng.next_double() * 4 - 2, rng.next_double() * 4 - 2);
     const double r = 0.05 + 0.6 * rng.next_double();
     map.within(p, r, &found);
-    nearest_brute_force(photons, p, static_cast<int>(photons.size()), r, &brute);
+    nearest_brute_force(map.photons(), p, static_cast<int>(photons.size()), r, &brute);
     std::vector<uint32_t> a, b;
     for (const auto& n : found) a.push_back(n.index);
     for (const auto& n : brute) b.push_back(n.index);

@@ -1,6 +1,8 @@
 #include "candela/integrators/photon.h"
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <limits>
 
 #include "candela/core/log.h"
@@ -13,7 +15,12 @@ namespace candela {
 
 std::vector<SettingSpec> photon_settings_schema() {
   return {
-      number_setting("count", 200000, 0, 1e9, "photons emitted for the global map", true),
+      number_setting("count", 0, 0, 1e9,
+                     "photons emitted for the global map; 0: photons_per_pixel times the "
+                     "image's pixels, within [500 000, 4 000 000]",
+                     true),
+      number_setting("photons_per_pixel", 8, 0, 1e6,
+                     "global photons per image pixel when count is 0"),
       number_setting("caustic_count", 200000, 0, 1e9,
                      "photons emitted for the caustic map (only those reaching a non-specular "
                      "surface through specular bounces are stored)",
@@ -28,8 +35,13 @@ std::vector<SettingSpec> photon_settings_schema() {
       number_setting("gather_rays", 16, 1, 1 << 16,
                      "final-gathering rays per sample at the first non-specular surface", true),
       bool_setting("irradiance_cache", true,
-                   "precompute irradiance at a quarter of the global photons (Christensen 1999) "
+                   "precompute irradiance at a subset of the global photons (Christensen 1999) "
                    "and read it at Lambertian gather hits"),
+      number_setting("irradiance_stride", 8, 1, 1e6,
+                     "the irradiance cache holds every n-th global photon", true),
+      number_setting("short_ray", 2, 0, 1e6,
+                     "a gather ray shorter than this many estimate radii continues one bounce "
+                     "further instead of reading the global map (0: never)"),
       choice_setting("mode", "final_gather", {"final_gather", "direct_visualisation"},
                      "final_gather: direct + caustic map + final gathering; "
                      "direct_visualisation: the global map's estimate at the first hit"),
@@ -38,27 +50,20 @@ std::vector<SettingSpec> photon_settings_schema() {
 
 namespace {
 
-bool lambert_only(const Bsdf& bsdf) {
-  return bsdf.flags() == (kBsdfDiffuse | kBsdfReflection);
+// The global photon count for an image of w x h pixels. A density estimate of k photons has a
+// radius r = sqrt(k / (pi n)) where n photons per unit area arrive, n proportional to the count
+// N; a pixel's footprint on a surface at the scene's distance is proportional to 1 / w. Their
+// ratio r w / footprint-units grows as w / sqrt(N): N proportional to w h keeps it fixed, so
+// that the estimate's blur (and its bias, which grows with r) stays the same number of pixels
+// at any resolution. Bounded below so that small images still get a smooth map, above for
+// memory (52 bytes per stored photon) and photon-tracing time.
+uint64_t automatic_photon_count(int w, int h, double per_pixel) {
+  const double n = per_pixel * static_cast<double>(w) * static_cast<double>(h);
+  return static_cast<uint64_t>(std::clamp(n, 5.0e5, 4.0e6));
 }
 
-// Christensen 1999: irradiance estimated at every 4th global photon, stored as a photon whose
-// power is E, for a nearest-neighbour lookup at gather hits.
-PhotonMap precompute_irradiance(const PhotonMap& global, const EstimateOptions& options) {
-  const size_t n = (global.size() + 3) / 4;
-  std::vector<Photon> out(n);
-  parallel_for(static_cast<int>((n + 4095) / 4096), [&](int chunk) {
-    std::vector<PhotonNeighbor> scratch;
-    const size_t end = std::min(n, static_cast<size_t>(chunk + 1) * 4096);
-    for (size_t i = static_cast<size_t>(chunk) * 4096; i < end; ++i) {
-      const Photon& p = global[4 * i];
-      out[i] = p;
-      out[i].wi = p.n;
-      out[i].power =
-          glm::vec3(irradiance_estimate(global, options, Vec3(p.p), Vec3(p.n), &scratch));
-    }
-  });
-  return PhotonMap(std::move(out));
+bool lambert_only(const Bsdf& bsdf) {
+  return bsdf.flags() == (kBsdfDiffuse | kBsdfReflection);
 }
 
 }  // namespace
@@ -75,10 +80,15 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   estimate_.cone_k = setting_number(scene, "photon", "cone_k");
   gather_rays_ = static_cast<int>(setting_number(scene, "photon", "gather_rays"));
   irradiance_cache_ = setting_bool(scene, "photon", "irradiance_cache");
+  irradiance_stride_ = static_cast<size_t>(setting_number(scene, "photon", "irradiance_stride"));
+  short_ray_ = setting_number(scene, "photon", "short_ray");
   direct_visualisation_ = setting_string(scene, "photon", "mode") == "direct_visualisation";
 
   PhotonMapOptions o;
   o.global_photons = static_cast<uint64_t>(setting_number(scene, "photon", "count"));
+  if (o.global_photons == 0)
+    o.global_photons = automatic_photon_count(
+        scene.camera.width, scene.camera.height, setting_number(scene, "photon", "photons_per_pixel"));
   o.caustic_photons = static_cast<uint64_t>(setting_number(scene, "photon", "caustic_count"));
   o.max_depth = mc_.max_depth;
   o.seed = scene.render.seed;
@@ -90,28 +100,85 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   }
   if (mc_.lights->empty()) log_warning("photon: the scene has no lights; the image will be black");
   maps_ = build_photon_maps(PhotonContext{scene, *mc_.accel, *mc_.lights}, o);
+  const auto t0 = std::chrono::steady_clock::now();
+  irradiance_ = IrradianceCache();
+  if (irradiance_cache_ && !direct_visualisation_ && !maps_.global.empty())
+    irradiance_ = IrradianceCache(maps_.global, estimate_, irradiance_stride_);
+  const double cache_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log_info(
       "photon: {} global photons stored from {} emitted, {} caustic from {}; traced in {:.2f} s, "
-      "kd-trees built in {:.2f} s",
+      "kd-trees built in {:.2f} s, irradiance at {} photons in {:.2f} s",
       maps_.global.size(), maps_.global_emitted, maps_.caustic.size(), maps_.caustic_emitted,
-      maps_.trace_s, maps_.build_s);
-  irradiance_ = PhotonMap();
-  if (irradiance_cache_ && !direct_visualisation_ && !maps_.global.empty())
-    irradiance_ = precompute_irradiance(maps_.global, estimate_);
+      maps_.trace_s, maps_.build_s, irradiance_.size(), cache_s);
 }
 
-Color PhotonIntegrator::global_radiance(const SurfaceInteraction& si) const {
+Color PhotonIntegrator::global_radiance(const SurfaceInteraction& si, double* radius) const {
   thread_local std::vector<PhotonNeighbor> scratch;
-  if (irradiance_cache_ && !irradiance_.empty() && lambert_only(si.bsdf)) {
-    // The nearest precomputed irradiance on a surface facing the same way.
-    irradiance_.nearest(si.hit.p, 8, estimate_.max_radius, &scratch);
-    for (const PhotonNeighbor& nb : scratch) {
-      const Photon& p = irradiance_[nb.index];
-      if (glm::dot(Vec3(p.n), si.n_side) >= estimate_.normal_cos)
-        return si.bsdf.eval(si.wo, si.n_side) * Color(p.power);  // rho / pi * E
+  if (!irradiance_.empty() && lambert_only(si.bsdf)) {
+    // The precomputed irradiance on a surface facing the same way.
+    IrradianceCache::Value e;
+    if (irradiance_.lookup(si.hit.p, si.n_side, estimate_.max_radius, estimate_.normal_cos,
+                           &scratch, &e)) {
+      *radius = e.radius;
+      return si.bsdf.eval(si.wo, si.n_side) * e.e;  // rho / pi * E
     }
   }
-  return radiance_estimate(maps_.global, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf, &scratch);
+  return radiance_estimate(maps_.global, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf, &scratch,
+                           radius);
+}
+
+Color PhotonIntegrator::gather_continue(const SurfaceInteraction& at, Ray ray, Color beta,
+                                        Pcg32& rng, uint64_t* rays) const {
+  thread_local std::vector<PhotonNeighbor> scratch;
+  Color sum(0.0);
+  Vec3 origin = at.hit.p;  // the last non-specular vertex
+  Vec3 prev = origin;
+  for (int depth = 0; depth < mc_.max_depth; ++depth) {
+    const std::optional<Hit> hit = mc_.accel->intersect(ray);
+    ++*rays;
+    if (!hit) break;
+    const SurfaceInteraction si(*scene_, *hit, -ray.direction);
+    beta *= si.transmittance(glm::length(hit->p - prev));
+    if (si.bsdf.is_black() || is_black(beta)) break;
+    if (si.bsdf.is_delta_only()) {
+      // Through specular surfaces to the next non-specular one; emission found on the way is
+      // L S* D E, which light sampling and the caustic map already count.
+      const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
+      if (!b) break;
+      beta *= b->weight;
+      prev = hit->p;
+      ray = si.spawn(b->sample.wi);
+      continue;
+    }
+    double radius = 0.0;
+    const Color map = global_radiance(si, &radius);
+    // A gather ray that ends closer to its origin than short_ray_ radii of the estimate would
+    // show the estimate's blur and its boundary bias directly (corners, contact shadows): there
+    // the radiance is computed one bounce further instead, as direct light, the caustic map and
+    // one BSDF-sampled continuation read the same way (Jensen 2001 section 9.1's accurate
+    // evaluation of close surfaces; Christensen 2000, "Faster photon map global illumination").
+    // The three partition L (S|D)* D at this surface as the global map does.
+    if (!(glm::length(hit->p - origin) < short_ray_ * radius) || depth + 1 >= mc_.max_depth) {
+      sum += beta * map;
+      break;
+    }
+    const std::optional<DirectLight> d =
+        si.sample_direct(*mc_.accel, *mc_.lights, rng, DirectStrategy::kLight, rays);
+    if (d) sum += beta * d->f * d->li * (d->cos_i / d->pdf);
+    sum += beta *
+           radiance_estimate(maps_.caustic, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf, &scratch);
+    const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
+    if (!b) break;
+    beta *= b->weight;
+    // Russian roulette on the continuation's throughput (pbrt 4e section 13.1.6).
+    const double q = std::min(1.0, std::max(beta.r, std::max(beta.g, beta.b)));
+    if (!(q > 0.0) || rng.next_float01() >= q) break;
+    beta /= q;
+    origin = prev = hit->p;
+    ray = si.spawn(b->sample.wi);
+  }
+  return sum;
 }
 
 Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays,
@@ -125,6 +192,10 @@ Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays
     if (!first) continue;
     const BsdfSample& bs = first->sample;
     Color beta = first->weight;
+    if (!lpe_out) {
+      sum += gather_continue(v.si, v.si.spawn(bs.wi), beta, rng, rays);
+      continue;
+    }
     // Through specular surfaces to the next non-specular one; emission found on the way is
     // L S* D E, which light sampling and the caustic map already count.
     Ray ray = v.si.spawn(bs.wi);
@@ -138,10 +209,6 @@ Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays
       beta *= si.transmittance(glm::length(hit->p - prev));
       if (si.bsdf.is_black()) break;
       if (!si.bsdf.is_delta_only()) {
-        if (!lpe_out) {
-          sum += beta * global_radiance(si);
-          break;
-        }
         // Per photon: its state, this surface's lobe, the chain, the first surface's lobe (the
         // gather direction's share of each), the eye chain.
         const BsdfLobes first_lobes = lobes_of(v.si.bsdf, v.si.wo, bs.wi, bs.f);

@@ -30,6 +30,7 @@
 #include "candela/lpe/render_expressions.h"
 #include "candela/photon/density_estimate.h"
 #include "candela/photon/eye_path.h"
+#include "candela/photon/irradiance_cache.h"
 #include "candela/photon/photon_tracer.h"
 
 namespace candela {
@@ -55,16 +56,24 @@ class PhotonIntegrator : public Integrator {
 
  private:
   Color gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays, Color* lpe_out) const;
-  Color global_radiance(const SurfaceInteraction& si) const;
+  // The global map's reflected radiance at a gather hit; *radius: the estimate's radius.
+  Color global_radiance(const SurfaceInteraction& si, double* radius) const;
+  // The light a gather ray leaving `at` along `ray` with throughput beta brings back (without
+  // the LPE bookkeeping): the global map where it ends far enough from its origin, else one
+  // bounce further (see photon.cpp).
+  Color gather_continue(const SurfaceInteraction& at, Ray ray, Color beta, Pcg32& rng,
+                        uint64_t* rays) const;
 
   const Scene* scene_ = nullptr;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
   PhotonMaps maps_;
-  PhotonMap irradiance_;  // Christensen's precomputed irradiance: power holds E
+  IrradianceCache irradiance_;  // Christensen's precomputed irradiance
   EstimateOptions estimate_;
   int gather_rays_ = 16;
   bool direct_visualisation_ = false;
   bool irradiance_cache_ = true;
+  size_t irradiance_stride_ = 8;
+  double short_ray_ = 0.0;
   RenderExpressions lpe_;
 };
 

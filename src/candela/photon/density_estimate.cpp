@@ -28,19 +28,23 @@ double filter_weight(const EstimateOptions& o, double d2, double r) {
 
 Color radiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
                         const Vec3& n_side, const Vec3& wo, const Bsdf& bsdf,
-                        std::vector<PhotonNeighbor>* scratch) {
+                        std::vector<PhotonNeighbor>* scratch, double* radius) {
   Color sum(0.0);
-  for_each_estimate_photon(map, o, x, n_side, scratch, [&](const Photon& ph, double w) {
-    sum += bsdf.eval(wo, Vec3(ph.wi)) * Color(ph.power) * w;
-  });
+  const double r =
+      for_each_estimate_photon(map, o, x, n_side, scratch, [&](const Photon& ph, double w) {
+        sum += bsdf.eval(wo, Vec3(ph.wi)) * Color(ph.power) * w;
+      });
+  if (radius) *radius = r;
   return sum;
 }
 
 Color irradiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
-                          const Vec3& n_side, std::vector<PhotonNeighbor>* scratch) {
+                          const Vec3& n_side, std::vector<PhotonNeighbor>* scratch,
+                          double* radius) {
   Color sum(0.0);
-  for_each_estimate_photon(map, o, x, n_side, scratch,
-                           [&](const Photon& ph, double w) { sum += Color(ph.power) * w; });
+  const double r = for_each_estimate_photon(
+      map, o, x, n_side, scratch, [&](const Photon& ph, double w) { sum += Color(ph.power) * w; });
+  if (radius) *radius = r;
   return sum;
 }
 

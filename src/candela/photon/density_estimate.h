@@ -33,6 +33,9 @@ struct EstimateOptions {
   PhotonFilter filter = PhotonFilter::kCone;
   double cone_k = 1.1;
   double normal_cos = 0.9;
+  // A guess of the estimate's radius (a neighbouring estimate's) that speeds up the search
+  // (PointKdTree::nearest); 0: none. The estimate does not depend on it.
+  double radius_hint = 0.0;
 };
 
 // The kernel weight W(d) / A for squared distance d2 and radius r (see above).
@@ -40,35 +43,41 @@ double filter_weight(const EstimateOptions& options, double d2, double r);
 
 // Gathers the photons of one estimate at x: calls fn(photon, weight) with weight = W(d) / A for
 // each photon the estimate sums (see the header comment), so that the estimate of a quantity g
-// is sum g(photon) weight. radiance_estimate is this with g = f_r(wo, wi_p) Phi_p.
+// is sum g(photon) weight. radiance_estimate is this with g = f_r(wo, wi_p) Phi_p. Returns the
+// estimate's radius r (0 when no photon was found).
 template <class Fn>
-void for_each_estimate_photon(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
-                              const Vec3& n_side, std::vector<PhotonNeighbor>* scratch, Fn&& fn) {
-  map.nearest(x, o.k, o.max_radius, scratch);
-  if (scratch->empty()) return;
-  size_t count = scratch->size();
+double for_each_estimate_photon(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
+                                const Vec3& n_side, std::vector<PhotonNeighbor>* scratch,
+                                Fn&& fn) {
+  map.nearest_unsorted(x, o.k, o.max_radius, scratch, o.radius_hint);  // front(): the farthest
+  if (scratch->empty()) return 0.0;
+  size_t first = 0;
   double r = o.max_radius;
-  if (count == static_cast<size_t>(o.k) && o.k > 1) {
-    r = std::sqrt(static_cast<double>(scratch->back().d2));
-    --count;  // the k-th photon sets the radius and is left out (see above)
+  if (scratch->size() == static_cast<size_t>(o.k) && o.k > 1) {
+    r = std::sqrt(static_cast<double>(scratch->front().d2));
+    first = 1;  // the k-th photon sets the radius and is left out (see above)
   }
-  if (!(r > 0.0)) return;
+  if (!(r > 0.0)) return 0.0;
   const glm::vec3 n(n_side);
-  for (size_t i = 0; i < count; ++i) {
+  for (size_t i = first; i < scratch->size(); ++i) {
     const Photon& ph = map[(*scratch)[i].index];
     if (glm::dot(ph.n, n) < o.normal_cos || glm::dot(ph.wi, n) <= 0.0f) continue;
     fn(ph, filter_weight(o, (*scratch)[i].d2, r));
   }
+  return r;
 }
 
 // Reflected radiance at x towards wo (unit): the BSDF evaluated for every photon. n_side is the
-// unit geometric normal on the side of wo. `scratch` is reused between calls.
+// unit geometric normal on the side of wo. `scratch` is reused between calls. *radius, if given,
+// receives the estimate's radius.
 Color radiance_estimate(const PhotonMap& map, const EstimateOptions& options, const Vec3& x,
                         const Vec3& n_side, const Vec3& wo, const Bsdf& bsdf,
-                        std::vector<PhotonNeighbor>* scratch);
+                        std::vector<PhotonNeighbor>* scratch, double* radius = nullptr);
 
-// Irradiance E at x (photons' power per area, no BSDF), with the same gathering.
+// Irradiance E at x (photons' power per area, no BSDF), with the same gathering; *radius, if
+// given, receives the estimate's radius.
 Color irradiance_estimate(const PhotonMap& map, const EstimateOptions& options, const Vec3& x,
-                          const Vec3& n_side, std::vector<PhotonNeighbor>* scratch);
+                          const Vec3& n_side, std::vector<PhotonNeighbor>* scratch,
+                          double* radius = nullptr);
 
 }  // namespace candela

@@ -1,15 +1,15 @@
 // A photon map (Jensen 2001, chapter 6): photons stored at non-specular surface hits, in a
-// balanced kd-tree for k-nearest-neighbour queries. The tree is nanoflann's (Blanco & Rai 2014),
-// a left-balanced median-split kd-tree over the photons' float positions; bench/photon_bench.cpp
-// measures its build and query rates.
+// balanced kd-tree for k-nearest-neighbour queries (photon/kd_tree.h: median splits, built in
+// parallel, compact points in tree order); bench/photon_bench.cpp measures its build and query
+// rates.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "candela/core/math.h"
 #include "candela/core/spectrum.h"
+#include "candela/photon/kd_tree.h"
 
 namespace candela {
 
@@ -23,18 +23,14 @@ struct Photon {
   int32_t state = 0;      // LPE state after L and the events before this surface (0 without)
 };
 
-struct PhotonNeighbor {
-  uint32_t index;
-  float d2;  // squared distance to the query point
-};
+using PhotonNeighbor = KdNeighbor;  // index into the map, squared distance to the query
 
+// The photons are kept in the kd-tree's order (a function of their positions alone), not in
+// the order given.
 class PhotonMap {
  public:
-  PhotonMap();
+  PhotonMap() = default;
   explicit PhotonMap(std::vector<Photon> photons);
-  ~PhotonMap();
-  PhotonMap(PhotonMap&&) noexcept;
-  PhotonMap& operator=(PhotonMap&&) noexcept;
 
   size_t size() const { return photons_.size(); }
   bool empty() const { return photons_.empty(); }
@@ -44,13 +40,16 @@ class PhotonMap {
   // The (at most) k photons nearest to p within max_radius, sorted by distance, into *out
   // (cleared first).
   void nearest(const Vec3& p, int k, double max_radius, std::vector<PhotonNeighbor>* out) const;
+  // The same photons unsorted but for front(), the farthest (the k-th when k were found).
+  // radius_hint: PointKdTree::nearest's hint (a guess of the k-th distance; 0: none).
+  void nearest_unsorted(const Vec3& p, int k, double max_radius,
+                        std::vector<PhotonNeighbor>* out, double radius_hint = 0.0) const;
   // Every photon within radius r of p (unsorted), into *out (cleared first).
   void within(const Vec3& p, double r, std::vector<PhotonNeighbor>* out) const;
 
  private:
-  struct Tree;
   std::vector<Photon> photons_;
-  std::unique_ptr<Tree> tree_;
+  PointKdTree tree_;
 };
 
 // The same queries by brute force, for tests.

@@ -1,5 +1,7 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/photon_map.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/kd_tree.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/irradiance_cache.cpp
   ${CMAKE_CURRENT_LIST_DIR}/density_estimate.cpp
   ${CMAKE_CURRENT_LIST_DIR}/photon_tracer.cpp
   ${CMAKE_CURRENT_LIST_DIR}/eye_path.cpp

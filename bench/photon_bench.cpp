@@ -4,18 +4,21 @@
 // same wall time (photon's photon tracing included) and its RMSE over the caustic region is
 // taken against a long sppm reference. The caustic region: the pixels where the photon map's
 // caustic estimate along the pixel centre ray exceeds a quarter of its largest value.
-// 2 worker threads.
+// 2 worker threads. BM_PhotonPreparePhases: the phases of photon's prepare for 2M photons on
+// Bitterli's Cornell box (docs/PERFORMANCE.md, "Photon prepare").
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <memory>
 
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/photon.h"
 #include "candela/job/render_job.h"
+#include "candela/photon/irradiance_cache.h"
 #include "candela/scene/scene_json.h"
 
 namespace candela::bench {
@@ -78,6 +81,77 @@ void BM_PhotonMapQuery(benchmark::State& state) {
   state.counters["photons"] = static_cast<double>(maps.global.size());
 }
 BENCHMARK(BM_PhotonMapQuery)->Arg(50)->Arg(100)->Arg(400);
+
+// --- prepare phases (issue 18) --------------------------------------------------------------
+// `photon`'s prepare on Bitterli's Cornell box (../shared/verify/cornell/bitterli_cc0): photon
+// tracing (global and caustic maps, as the integrator's defaults trace them), the kd-tree builds,
+// and the irradiance cache (every 8th photon, k = 100). Args: photons emitted for the global map,
+// worker threads. Counters: seconds per phase (wall), photons stored, cache entries.
+struct Bitterli {
+  std::unique_ptr<Scene> scene = std::make_unique<Scene>(load_scene(
+      std::string(CANDELA_SHARED_DIR) + "/verify/cornell/bitterli_cc0/tungsten_scene.json"));
+  Accel accel{*scene};
+  LightSampler lights{*scene, accel.bounds()};
+};
+
+void BM_PhotonPreparePhases(benchmark::State& state) {
+  set_log_level(LogLevel::kWarning);
+  static Bitterli b;  // shared by the cases: the scene load is not a phase
+  ThreadLimit limit(static_cast<int>(state.range(1)));
+  PhotonMapOptions o;
+  o.global_photons = static_cast<uint64_t>(state.range(0));
+  o.caustic_photons = 200000;
+  o.max_depth = b.scene->render.max_depth.value_or(16);
+  EstimateOptions e;
+  e.max_radius = 0.02 * bounding_sphere_radius(b.accel.bounds());
+  // Wall and process CPU time (all threads) per phase: on a shared machine the CPU time is the
+  // cost, and the wall time on an idle one is about CPU / threads for these parallel phases.
+  const auto cpu_now = [] {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+  };
+  double trace = 0.0, build = 0.0, cache = 0.0, maps_cpu = 0.0, tree_cpu = 0.0, cache_cpu = 0.0;
+  size_t stored = 0, entries = 0;
+  for (auto _ : state) {
+    double c0 = cpu_now();
+    const PhotonMaps maps = build_photon_maps(PhotonContext{*b.scene, b.accel, b.lights}, o);
+    maps_cpu += cpu_now() - c0;
+    // The kd-tree build once more on its own, for its CPU time.
+    std::vector<Photon> copy = maps.global.photons();
+    c0 = cpu_now();
+    const PhotonMap rebuilt(std::move(copy));
+    tree_cpu += cpu_now() - c0;
+    const auto t0 = std::chrono::steady_clock::now();
+    c0 = cpu_now();
+    const IrradianceCache irradiance(maps.global, e, 8);
+    cache_cpu += cpu_now() - c0;
+    cache += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    trace += maps.trace_s;
+    build += maps.build_s;
+    stored = rebuilt.size();
+    entries = irradiance.size();
+  }
+  const double n = static_cast<double>(state.iterations());
+  state.counters["trace_s"] = trace / n;
+  state.counters["kdtree_s"] = build / n;
+  state.counters["irradiance_s"] = cache / n;
+  state.counters["total_s"] = (trace + build + cache) / n;
+  // The global tree's CPU time stands for both maps' (the caustic map is empty here).
+  state.counters["trace_cpu"] = (maps_cpu - tree_cpu) / n;
+  state.counters["kdtree_cpu"] = tree_cpu / n;
+  state.counters["irradiance_cpu"] = cache_cpu / n;
+  state.counters["total_cpu"] = (maps_cpu + cache_cpu) / n;
+  state.counters["stored"] = static_cast<double>(stored);
+  state.counters["entries"] = static_cast<double>(entries);
+  set_log_level(LogLevel::kInfo);
+}
+BENCHMARK(BM_PhotonPreparePhases)
+    ->Args({2000000, 2})
+    ->Args({2000000, 1})
+    ->Args({200000, 2})
+    ->Unit(benchmark::kSecond)
+    ->Iterations(1);
 
 // --- equal time ----------------------------------------------------------------------------
 

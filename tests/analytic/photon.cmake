@@ -4,3 +4,4 @@
 candela_add_test(photon_density_test ${CMAKE_CURRENT_LIST_DIR}/photon_density_test.cpp)
 candela_add_test(photon_test ${CMAKE_CURRENT_LIST_DIR}/photon_test.cpp)
 candela_add_test(photon_lpe_test ${CMAKE_CURRENT_LIST_DIR}/photon_lpe_test.cpp)
+candela_add_test(photon_defaults_test ${CMAKE_CURRENT_LIST_DIR}/photon_defaults_test.cpp)

@@ -17,9 +17,9 @@ std::vector<SettingSpec> photon_settings_schema() {
   return {
       number_setting("count", 0, 0, 1e9,
                      "photons emitted for the global map; 0: photons_per_pixel times the "
-                     "image's pixels, within [500 000, 4 000 000]",
+                     "image's pixels, within [1 000 000, 4 000 000]",
                      true),
-      number_setting("photons_per_pixel", 8, 0, 1e6,
+      number_setting("photons_per_pixel", 16, 0, 1e6,
                      "global photons per image pixel when count is 0"),
       number_setting("caustic_count", 200000, 0, 1e9,
                      "photons emitted for the caustic map (only those reaching a non-specular "
@@ -59,7 +59,7 @@ namespace {
 // memory (52 bytes per stored photon) and photon-tracing time.
 uint64_t automatic_photon_count(int w, int h, double per_pixel) {
   const double n = per_pixel * static_cast<double>(w) * static_cast<double>(h);
-  return static_cast<uint64_t>(std::clamp(n, 5.0e5, 4.0e6));
+  return static_cast<uint64_t>(std::clamp(n, 1.0e6, 4.0e6));
 }
 
 bool lambert_only(const Bsdf& bsdf) {
@@ -87,8 +87,8 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   PhotonMapOptions o;
   o.global_photons = static_cast<uint64_t>(setting_number(scene, "photon", "count"));
   if (o.global_photons == 0)
-    o.global_photons = automatic_photon_count(
-        scene.camera.width, scene.camera.height, setting_number(scene, "photon", "photons_per_pixel"));
+    o.global_photons = automatic_photon_count(scene.camera.width, scene.camera.height,
+                                              setting_number(scene, "photon", "photons_per_pixel"));
   o.caustic_photons = static_cast<uint64_t>(setting_number(scene, "photon", "caustic_count"));
   o.max_depth = mc_.max_depth;
   o.seed = scene.render.seed;
@@ -166,8 +166,8 @@ Color PhotonIntegrator::gather_continue(const SurfaceInteraction& at, Ray ray, C
     const std::optional<DirectLight> d =
         si.sample_direct(*mc_.accel, *mc_.lights, rng, DirectStrategy::kLight, rays);
     if (d) sum += beta * d->f * d->li * (d->cos_i / d->pdf);
-    sum += beta *
-           radiance_estimate(maps_.caustic, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf, &scratch);
+    sum += beta * radiance_estimate(maps_.caustic, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf,
+                                    &scratch);
     const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
     if (!b) break;
     beta *= b->weight;

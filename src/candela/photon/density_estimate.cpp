@@ -30,10 +30,9 @@ Color radiance_estimate(const PhotonMap& map, const EstimateOptions& o, const Ve
                         const Vec3& n_side, const Vec3& wo, const Bsdf& bsdf,
                         std::vector<PhotonNeighbor>* scratch, double* radius) {
   Color sum(0.0);
-  const double r =
-      for_each_estimate_photon(map, o, x, n_side, scratch, [&](const Photon& ph, double w) {
-        sum += bsdf.eval(wo, Vec3(ph.wi)) * Color(ph.power) * w;
-      });
+  const double r = for_each_estimate_photon(
+      map, o, x, n_side, scratch,
+      [&](const Photon& ph, double w) { sum += bsdf.eval(wo, Vec3(ph.wi)) * Color(ph.power) * w; });
   if (radius) *radius = r;
   return sum;
 }

@@ -47,8 +47,7 @@ double filter_weight(const EstimateOptions& options, double d2, double r);
 // estimate's radius r (0 when no photon was found).
 template <class Fn>
 double for_each_estimate_photon(const PhotonMap& map, const EstimateOptions& o, const Vec3& x,
-                                const Vec3& n_side, std::vector<PhotonNeighbor>* scratch,
-                                Fn&& fn) {
+                                const Vec3& n_side, std::vector<PhotonNeighbor>* scratch, Fn&& fn) {
   map.nearest_unsorted(x, o.k, o.max_radius, scratch, o.radius_hint);  // front(): the farthest
   if (scratch->empty()) return 0.0;
   size_t first = 0;

@@ -24,8 +24,8 @@ class IrradianceCache {
  public:
   struct Entry {
     glm::vec3 p{0.0f};
-    glm::vec3 n{0.0f};  // the photon's side normal
-    glm::vec3 e{0.0f};  // irradiance (W / m^2)
+    glm::vec3 n{0.0f};    // the photon's side normal
+    glm::vec3 e{0.0f};    // irradiance (W / m^2)
     float radius = 0.0f;  // the radius of the estimate (0: no photon found)
   };
   struct Value {

@@ -27,7 +27,7 @@ PointKdTree::PointKdTree(std::span<const glm::vec3> points) {
     s = (s + 1) / 2;
     ++depth;
   }
-  nodes_.resize((size_t{1} << depth) - 1);  // the inner nodes, depths 0 .. depth - 1
+  nodes_.resize((size_t{1} << depth) - 1);                 // the inner nodes, depths 0 .. depth - 1
   using Range = std::tuple<uint32_t, uint32_t, uint32_t>;  // node, begin, end
   std::vector<Range> level{{0u, 0u, static_cast<uint32_t>(points_.size())}};
   for (int l = 0; l < kParallelLevels && !level.empty(); ++l) {
@@ -78,8 +78,8 @@ void PointKdTree::build(uint32_t node, uint32_t begin, uint32_t end) {
 // at least |q - split| away, so it is skipped when diff^2 >= the current worst distance (float
 // subtraction and squaring are monotonic, so the test is exact for the float distances).
 template <class Visit>
-void PointKdTree::descend(uint32_t node, uint32_t begin, uint32_t end, const float* q,
-                          Visit& visit, const float& worst) const {
+void PointKdTree::descend(uint32_t node, uint32_t begin, uint32_t end, const float* q, Visit& visit,
+                          const float& worst) const {
   if (end - begin <= kLeaf) {
     for (uint32_t i = begin; i < end; ++i) {
       const Point& p = points_[i];

@@ -42,8 +42,8 @@ class PhotonMap {
   void nearest(const Vec3& p, int k, double max_radius, std::vector<PhotonNeighbor>* out) const;
   // The same photons unsorted but for front(), the farthest (the k-th when k were found).
   // radius_hint: PointKdTree::nearest's hint (a guess of the k-th distance; 0: none).
-  void nearest_unsorted(const Vec3& p, int k, double max_radius,
-                        std::vector<PhotonNeighbor>* out, double radius_hint = 0.0) const;
+  void nearest_unsorted(const Vec3& p, int k, double max_radius, std::vector<PhotonNeighbor>* out,
+                        double radius_hint = 0.0) const;
   // Every photon within radius r of p (unsorted), into *out (cleared first).
   void within(const Vec3& p, double r, std::vector<PhotonNeighbor>* out) const;
 

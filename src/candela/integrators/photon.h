@@ -6,8 +6,10 @@
 //   caustics        from the caustic map's radiance estimate (L S+ D E),
 //   indirect light  by final gathering: `gather_rays` BSDF-sampled rays, followed through
 //                   specular surfaces, read the global map at the surface they reach
-//                   (L (S|D)* D S* D E), optionally from irradiance precomputed at a quarter of
-//                   the global photons (Christensen 1999) on Lambertian surfaces.
+//                   (L (S|D)* D S* D E), optionally from irradiance precomputed at every 8th
+//                   global photon (Christensen 1999) on Lambertian surfaces; a gather ray
+//                   shorter than `short_ray` estimate radii continues one bounce instead.
+// The global photon count defaults to 16 per image pixel within [1M, 4M] (photon.cpp).
 // These partition the paths, so the sum counts each once. `mode: direct_visualisation` shows
 // the global map's estimate at the first non-specular hit instead (the seed's "direct
 // visualisation"), with no gathering.
@@ -16,8 +18,9 @@
 // the eye side appends the rest (render/lpe_tracker.h). The irradiance cache, which merges
 // photons of different paths, is not used then.
 //
-// Settings (render.photon): count, caustic_count, k, max_radius, filter, cone_k, gather_rays,
-// irradiance_cache, mode; render.max_depth bounds photon and eye paths.
+// Settings (render.photon): count, photons_per_pixel, caustic_count, k, max_radius, filter,
+// cone_k, gather_rays, irradiance_cache, irradiance_stride, short_ray, mode; render.max_depth
+// bounds photon and eye paths.
 #pragma once
 
 #include <memory>

@@ -15,6 +15,8 @@
 
 #include "../unit/reference_image_util.h"
 #include "candela/core/log.h"
+#include "candela/core/parallel.h"
+#include "candela/integrators/settings_schema.h"
 #include "candela/job/render_job.h"
 #include "candela/scene/scene_json.h"
 
@@ -59,6 +61,31 @@ TEST(PhotonDefaults, TungstenCornellBoxWithinTheBound) {
 TEST(PhotonDefaults, CandelaCornellBoxWithinTheBound) {
   expect_within_bound(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell_box.json", true,
                       "photon defaults, scenes/cornell_box.json");
+}
+
+// A fixed seed gives the same image on 1 and 2 threads: photon i draws from its own stream, the
+// kd-trees and the irradiance cache are functions of the photons alone, and pixels are seeded
+// per pixel. Short gather rays occur (the box's corners), so their continuations are covered.
+TEST(PhotonDefaults, SameImageOnOneAndTwoThreads) {
+  set_log_level(LogLevel::kWarning);
+  std::unique_ptr<Film> films[2];
+  for (int threads = 1; threads <= 2; ++threads) {
+    auto scene = std::make_unique<Scene>(
+        load_scene(std::string(CANDELA_SOURCE_DIR) + "/scenes/cornell_box.json"));
+    scene->camera.width = scene->camera.height = 16;
+    scene->render.integrator = "photon";
+    scene->render.seed = 3;
+    apply_setting_override(*scene, "photon.count=30000");
+    RenderControl control;
+    control.spp = 2;
+    const ThreadLimit limit(threads);
+    films[threads - 1] = render_scene(*scene, control).film;
+  }
+  set_log_level(LogLevel::kInfo);
+  for (int y = 0; y < 16; ++y)
+    for (int x = 0; x < 16; ++x)
+      for (int c = 0; c < 3; ++c)
+        ASSERT_EQ(films[0]->pixel(x, y)[c], films[1]->pixel(x, y)[c]) << x << ", " << y;
 }
 
 }  // namespace

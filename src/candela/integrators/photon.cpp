@@ -156,7 +156,7 @@ Color PhotonIntegrator::gather_continue(const SurfaceInteraction& at, Ray ray, C
     // A gather ray that ends closer to its origin than short_ray_ radii of the estimate would
     // show the estimate's blur and its boundary bias directly (corners, contact shadows): there
     // the radiance is computed one bounce further instead, as direct light, the caustic map and
-    // one BSDF-sampled continuation read the same way (Jensen 2001 section 9.1's accurate
+    // one BSDF-sampled continuation read the same way (Jensen 2001 chapter 9's accurate
     // evaluation of close surfaces; Christensen 2000, "Faster photon map global illumination").
     // The three partition L (S|D)* D at this surface as the global map does.
     if (!(glm::length(hit->p - origin) < short_ray_ * radius) || depth + 1 >= mc_.max_depth) {
@@ -171,7 +171,7 @@ Color PhotonIntegrator::gather_continue(const SurfaceInteraction& at, Ray ray, C
     const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
     if (!b) break;
     beta *= b->weight;
-    // Russian roulette on the continuation's throughput (pbrt 4e section 13.1.6).
+    // Russian roulette on the continuation's throughput, as pbrt 4e's path integrator does.
     const double q = std::min(1.0, std::max(beta.r, std::max(beta.g, beta.b)));
     if (!(q > 0.0) || rng.next_float01() >= q) break;
     beta /= q;

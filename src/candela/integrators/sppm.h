@@ -9,6 +9,12 @@
 // R -> 0 and N -> infinity together, so the estimate is consistent: its error goes to zero with
 // passes (alpha = 2/3 by default, the rate analysed by Knaus & Zwicker 2011).
 //
+// The image is a mean over passes: since tau_K = sum_k beta_k Phi_k R_{K+1}^2 / R_k^2 (R_k the
+// radius during pass k), L after K passes is (1/K) sum_k X_k with the pass estimates
+//   X_k = L_direct,k + beta_k Phi_k / (M pi R_k^2),  M the photons per pass
+// (Knaus & Zwicker 2011 derive the progressive estimate as this mean of per-pass estimates).
+// The film's variance is that of this mean, from the spread of the X_k (sppm_variance.h).
+//
 // Light path expressions (--paths, --lpe): photons carry the automaton's state; each expression
 // keeps its own tau with the pixel's shared radius (render/lpe_tracker.h).
 //
@@ -24,6 +30,7 @@
 #include "candela/geometry/accel.h"
 #include "candela/integrators/integrator.h"
 #include "candela/integrators/monte_carlo_setup.h"
+#include "candela/integrators/sppm_variance.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/lpe/render_expressions.h"
 #include "candela/photon/eye_path.h"
@@ -45,6 +52,7 @@ class SppmIntegrator : public Integrator {
  private:
   struct PixelState {
     Color direct{0.0};  // sum over passes of emission + direct light at the visible point
+    Color mean{0.0};    // the image value after the last pass: the mean of the passes' X_k
     double radius = 0.0;
     double n = 0.0;
     Color tau{0.0};
@@ -54,6 +62,7 @@ class SppmIntegrator : public Integrator {
   };
   void camera_pass(int pass, RenderControl& control);
   void photon_pass(int pass, RenderControl& control);
+  void start_variance();  // after the first camera pass
 
   const Scene* scene_ = nullptr;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
@@ -65,6 +74,8 @@ class SppmIntegrator : public Integrator {
   std::vector<PixelState> pixels_;
   uint64_t photons_emitted_ = 0;
   uint64_t invalid_samples_ = 0;  // camera samples replaced by black
+  SppmVariance variance_;
+  std::vector<Color> pass_estimates_;  // X_k of the last pass, per pixel
   // Light path expressions: per pixel and expression (pixel-major), the direct sum, tau, phi.
   RenderExpressions lpe_;
   size_t expressions_ = 0;

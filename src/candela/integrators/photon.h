@@ -6,8 +6,10 @@
 //   caustics        from the caustic map's radiance estimate (L S+ D E),
 //   indirect light  by final gathering: `gather_rays` BSDF-sampled rays, followed through
 //                   specular surfaces, read the global map at the surface they reach
-//                   (L (S|D)* D S* D E), optionally from irradiance precomputed at a quarter of
-//                   the global photons (Christensen 1999) on Lambertian surfaces.
+//                   (L (S|D)* D S* D E), optionally from irradiance precomputed at every 8th
+//                   global photon (Christensen 1999) on Lambertian surfaces; a gather ray
+//                   shorter than `short_ray` estimate radii continues one bounce instead.
+// The global photon count defaults to 16 per image pixel within [1M, 4M] (photon.cpp).
 // These partition the paths, so the sum counts each once. `mode: direct_visualisation` shows
 // the global map's estimate at the first non-specular hit instead (the seed's "direct
 // visualisation"), with no gathering.
@@ -16,8 +18,9 @@
 // the eye side appends the rest (render/lpe_tracker.h). The irradiance cache, which merges
 // photons of different paths, is not used then.
 //
-// Settings (render.photon): count, caustic_count, k, max_radius, filter, cone_k, gather_rays,
-// irradiance_cache, mode; render.max_depth bounds photon and eye paths.
+// Settings (render.photon): count, photons_per_pixel, caustic_count, k, max_radius, filter,
+// cone_k, gather_rays, irradiance_cache, irradiance_stride, short_ray, mode; render.max_depth
+// bounds photon and eye paths.
 #pragma once
 
 #include <memory>
@@ -30,6 +33,7 @@
 #include "candela/lpe/render_expressions.h"
 #include "candela/photon/density_estimate.h"
 #include "candela/photon/eye_path.h"
+#include "candela/photon/irradiance_cache.h"
 #include "candela/photon/photon_tracer.h"
 
 namespace candela {
@@ -55,16 +59,24 @@ class PhotonIntegrator : public Integrator {
 
  private:
   Color gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays, Color* lpe_out) const;
-  Color global_radiance(const SurfaceInteraction& si) const;
+  // The global map's reflected radiance at a gather hit; *radius: the estimate's radius.
+  Color global_radiance(const SurfaceInteraction& si, double* radius) const;
+  // The light a gather ray leaving `at` along `ray` with throughput beta brings back (without
+  // the LPE bookkeeping): the global map where it ends far enough from its origin, else one
+  // bounce further (see photon.cpp).
+  Color gather_continue(const SurfaceInteraction& at, Ray ray, Color beta, Pcg32& rng,
+                        uint64_t* rays) const;
 
   const Scene* scene_ = nullptr;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
   PhotonMaps maps_;
-  PhotonMap irradiance_;  // Christensen's precomputed irradiance: power holds E
+  IrradianceCache irradiance_;  // Christensen's precomputed irradiance
   EstimateOptions estimate_;
   int gather_rays_ = 16;
   bool direct_visualisation_ = false;
   bool irradiance_cache_ = true;
+  size_t irradiance_stride_ = 8;
+  double short_ray_ = 0.0;
   RenderExpressions lpe_;
 };
 

@@ -55,6 +55,8 @@ struct CompareOptions {
 };
 // --reference: each integrator's render against the image (compare_reference.cpp).
 int compare_with_reference(const CompareOptions& options);
+// `base` rendered by integrator `name` (an unknown name is an error before any work).
+Scene with_integrator(const Scene& base, const std::string& name);
 // The scene of `compare`, with --spp, --time, --set and --resolution applied.
 Scene load_for_compare(const std::string& path, const CompareOptions& options);
 void add_compare_command(CLI::App& app, CompareOptions& options);

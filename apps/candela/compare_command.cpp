@@ -124,6 +124,14 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
 
 }  // namespace
 
+Scene with_integrator(const Scene& base, const std::string& name) {
+  Scene s = base;
+  s.render.integrator = name;
+  s.render.integrator_pointer.clear();
+  resolve_integrator(s);  // an unknown name fails before any work
+  return s;
+}
+
 Scene load_for_compare(const std::string& path, const CompareOptions& o) {
   Scene scene = load_scene(path);
   validate_integrator_settings(scene);
@@ -151,11 +159,7 @@ int compare_two_scenes(const CompareOptions& o) {
   std::vector<std::pair<size_t, size_t>> pairs;
   for (const std::string& name : o.integrators) {
     for (const Scene* base : {&a, &b}) {
-      Scene s = *base;
-      s.render.integrator = name;
-      s.render.integrator_pointer.clear();
-      resolve_integrator(s);  // an unknown name fails before any work
-      scenes.push_back(std::move(s));
+      scenes.push_back(with_integrator(*base, name));
       labels.push_back(
           fmt::format("{}.{}", name, std::filesystem::path(base->path).stem().string()));
     }
@@ -192,11 +196,7 @@ int run_compare(const CompareOptions& o) {
     const std::string& name = o.integrators[i];
     const auto count = std::count(o.integrators.begin(), o.integrators.end(), name);
     labels.push_back(count > 1 ? fmt::format("{}#{}", name, i + 1) : name);
-    Scene s = scene;
-    s.render.integrator = name;
-    s.render.integrator_pointer.clear();
-    resolve_integrator(s);  // an unknown name fails before any work
-    scenes.push_back(std::move(s));
+    scenes.push_back(with_integrator(scene, name));
   }
   // Light path expressions: every one parses, and some integrator renders it, before any work.
   if (!o.lpe.empty()) {

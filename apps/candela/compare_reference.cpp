@@ -38,13 +38,7 @@ int compare_with_reference(const CompareOptions& o) {
   if (!o.lpe.empty()) throw InputError("compare: --reference and --lpe cannot be combined");
   const Scene scene = load_for_compare(o.scene, o);
   std::vector<Scene> scenes;
-  for (const std::string& name : o.integrators) {
-    Scene s = scene;
-    s.render.integrator = name;
-    s.render.integrator_pointer.clear();
-    resolve_integrator(s);  // an unknown name fails before any work
-    scenes.push_back(std::move(s));
-  }
+  for (const std::string& name : o.integrators) scenes.push_back(with_integrator(scene, name));
   // The reference loads (and fits the image) before any render.
   const ReferenceImage reference =
       load_reference_with_variance(o.reference, scene.camera.width, scene.camera.height);

@@ -15,7 +15,7 @@ LAYERS = [
     ["image"],                                # Image and image files
     ["scene"],                                # the Scene (plain data) and its loader
     ["geometry", "film", "lpe", "materials"],  # rays and Embree; the film; LPE; BSDFs, textures
-    ["camera", "lights"],                     # camera rays; lights and light sampling
+    ["camera", "lights", "media"],            # camera rays; lights and light sampling; media
     ["render"],                               # the render loop, checkpoints (and the kernel)
     ["photon", "radiosity"],                  # photon maps; radiosity meshes, form factors
     ["integrators"],                          # the integrators and their settings schemas

@@ -14,6 +14,7 @@
 #include "candela/core/math.h"
 #include "candela/core/spectrum.h"
 #include "candela/image/image.h"
+#include "candela/scene/density_grid.h"
 
 namespace candela {
 
@@ -224,10 +225,17 @@ struct TriangleMeshShape {
 // (scene/importers/imported_scene.h).
 using MeshTable = std::map<std::string, TriangleMeshShape>;
 
+inline constexpr int kNoMedium = -1;         // vacuum / not given
+inline constexpr int kEnclosingMedium = -2;  // exterior: the medium around the shape
+
 struct Shape {
   std::string type;     // as written: sphere, quad, polygon, mesh, obj
   std::string pointer;  // JSON pointer, e.g. /shapes/3
   std::variant<SphereShape, TriangleMeshShape> geometry;
+  // Participating media (DESIGN.md section 5): indices into Scene::media. interior: inside the
+  // closed shape; exterior: outside it, kEnclosingMedium = whatever medium encloses the shape.
+  int interior = kNoMedium;
+  int exterior = kEnclosingMedium;
 };
 
 // Instancing (docs/SCENE_FORMAT.md, "Objects and instances"; pbrt-v4 ObjectBegin/ObjectInstance,
@@ -250,6 +258,38 @@ struct ShapeInstance {
 };
 
 // ---------------------------------------------------------------------------------------------
+// Participating media (DESIGN.md section 5; docs/SCENE_FORMAT.md, "Media"). Coefficients in
+// 1/scene-unit, linear RGB per channel; Henyey-Greenstein phase function with mean cosine g.
+// A `grid` medium scales sigma_a and sigma_s by the density at each point: the density lives on
+// `density` (medium space, from the VDB file or inline) and `to_world` places it.
+struct Medium {
+  enum class Type { kHomogeneous, kGrid };
+  std::string name;
+  std::string pointer;  // /media/NAME
+  Type type = Type::kHomogeneous;
+  Color sigma_a{0.0};
+  Color sigma_s{0.0};
+  double g = 0.0;
+  // grid only
+  std::string file;                 // absolute path of the .vdb file, empty when inline
+  std::string grid_name = "density";
+  DensityGrid density;
+  Mat4 to_world{1.0};               // medium -> world ("transform"), affine and invertible
+};
+
+// OpenGL 2.1 fog (spec section 3.10, GL_FOG) for the OpenGL model: `local`, `whitted` (model
+// opengl) and `gl`. f = (end - z)/(end - start) (linear), exp(-density z) (exp),
+// exp(-(density z)^2) (exp2), clamped to [0, 1]; C = f C_r + (1 - f) C_f, z the eye distance.
+struct Fog {
+  enum class Mode { kLinear, kExp, kExp2 };
+  Mode mode = Mode::kExp;
+  Color color{0.0};
+  double density = 1.0;
+  double start = 0.0;
+  double end = 1.0;
+};
+
+// ---------------------------------------------------------------------------------------------
 struct Scene {
   std::string path;  // the file it was loaded from
   CameraDesc camera;
@@ -262,6 +302,9 @@ struct Scene {
   std::vector<ShapeInstance> instances;  // placements of objects, besides `shapes`
   std::vector<Texture> textures;         // indexed by ColorParam::texture
   std::vector<Image> texture_images;     // indexed by Texture::image; linear RGB
+  std::vector<Medium> media;             // named media, indexed by Shape::interior etc.
+  int medium = kNoMedium;                // top-level "medium": around the camera and everything
+  std::optional<Fog> fog;                // OpenGL fog (OpenGL model only)
   // Imported scenes (scene/importers/): the format read, and what could not be mapped exactly.
   std::string format = "candela";
   std::vector<std::string> import_notes;

@@ -1,8 +1,8 @@
 # The candela library: every app, test and benchmark links this one target.
 # Each module lists its own sources in sources.cmake (explicit lists, no globbing).
 set(CANDELA_SOURCES)
-foreach(module core image scene geometry camera materials lights film lpe render photon radiosity
-               integrators gl job)
+foreach(module core image scene geometry camera media materials lights film lpe render photon
+               radiosity integrators gl job)
   include(${CMAKE_CURRENT_SOURCE_DIR}/${module}/sources.cmake)
 endforeach()
 

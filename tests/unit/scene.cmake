@@ -6,4 +6,5 @@ candela_add_test(scene_test
   ${CMAKE_CURRENT_LIST_DIR}/json_reader_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/density_grid_test.cpp
 )

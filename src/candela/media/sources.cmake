@@ -1,0 +1,3 @@
+list(APPEND CANDELA_SOURCES
+  ${CMAKE_CURRENT_LIST_DIR}/majorant_grid.cpp
+)

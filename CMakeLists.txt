@@ -31,6 +31,18 @@ find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(OpenEXR REQUIRED)
 find_package(tinyobjloader REQUIRED)
+# OpenVDB (Debian libopenvdb-dev) for `grid` media read from .vdb files, used only by
+# src/candela/scene/vdb_file.cpp. Debian's FindOpenVDB.cmake insists on Boost's compiled
+# iostreams; the headers need only Boost's headers, Imath (from OpenEXR) and oneTBB.
+find_path(OPENVDB_INCLUDE_DIR openvdb/openvdb.h REQUIRED)
+find_library(OPENVDB_LIBRARY openvdb REQUIRED)
+find_package(Boost REQUIRED)
+find_package(Imath CONFIG REQUIRED)
+add_library(OpenVDB::openvdb UNKNOWN IMPORTED)
+set_target_properties(OpenVDB::openvdb PROPERTIES
+  IMPORTED_LOCATION "${OPENVDB_LIBRARY}"
+  INTERFACE_INCLUDE_DIRECTORIES "${OPENVDB_INCLUDE_DIR}"
+  INTERFACE_LINK_LIBRARIES "Imath::Imath;TBB::tbb;Boost::headers")
 # Interchange (DESIGN.md section 6): PLY and friends, Mitsuba's XML, glTF 2.0, Mitsuba's
 # zlib-compressed .serialized meshes.
 find_package(assimp REQUIRED)

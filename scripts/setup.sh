@@ -9,6 +9,7 @@ packages=(
   libembree-dev libtbb-dev libglm-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libopenexr-dev libstb-dev libtinyobjloader-dev libnanoflann-dev
   libassimp-dev libpugixml-dev libtinygltf-dev zlib1g-dev
+  libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
   libglfw3-dev libimgui-dev xvfb xauth imagemagick

@@ -11,7 +11,7 @@ target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela
   PUBLIC glm::glm fmt::fmt nlohmann_json::nlohmann_json TBB::tbb Threads::Threads
-  PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader
+  PRIVATE embree OpenEXR::OpenEXR tinyobjloader::tinyobjloader OpenVDB::openvdb
           # TinyGLTF before assimp: assimp links Debian's libdraco, which exports its own,
           # incompatible copy of tinygltf::TinyGLTF; the first library that the dynamic linker
           # loads provides the symbols (docs/IMPORT.md, "Build").

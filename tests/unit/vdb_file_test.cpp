@@ -118,5 +118,20 @@ TEST(VdbFile, Errors) {
   std::filesystem::remove(path);
 }
 
+// scenes/media/cloud.vdb (scripts/make_cloud.py, stored as half floats) loads, lies inside the
+// lattice the script writes and inside the interface box of scenes/cloud.json.
+TEST(VdbFile, ReadsTheSceneCloud) {
+  const DensityGrid g = read_vdb_density(CANDELA_SOURCE_DIR "/scenes/media/cloud.vdb", "density");
+  EXPECT_GT(g.nx * g.ny * g.nz, 1000);
+  EXPECT_GE(g.lo.x, -1.5);
+  EXPECT_GE(g.lo.y, 0.0);
+  EXPECT_GE(g.lo.z, -1.125);
+  EXPECT_LE(g.hi.x, 1.5);
+  EXPECT_LE(g.hi.y, 1.75);
+  EXPECT_LE(g.hi.z, 1.125);
+  EXPECT_GT(g.max_value(), 0.9);
+  EXPECT_LE(g.max_value(), 1.0);
+}
+
 }  // namespace
 }  // namespace candela

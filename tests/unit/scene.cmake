@@ -3,6 +3,7 @@ candela_add_test(scene_test
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials_lights_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_fog_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_reader_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform_test.cpp

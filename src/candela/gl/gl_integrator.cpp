@@ -16,6 +16,10 @@ GlIntegrator::~GlIntegrator() = default;
 void GlIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
   settings_ = read_gl_settings(scene);
+  if (!scene.media.empty())
+    log_warning(
+        "gl: participating media (`media`, `medium`) are ignored: OpenGL draws surfaces only "
+        "(`fog` is OpenGL's fog)");
   if (settings_.radiosity != "off") {
     radiosity_ = std::make_unique<RadiosityIntegrator>();
     radiosity_->prepare(scene);

@@ -4,6 +4,7 @@
 
 #include "candela/core/log.h"
 #include "candela/gl/gl_api.h"
+#include "candela/gl/gl_fog.h"
 #include "candela/gl/headless_context.h"
 #include "candela/gl/per_fragment_shader.h"
 
@@ -33,7 +34,7 @@ GlSceneRenderer::GlSceneRenderer(const Scene& scene, const GlSettings& settings)
   program_ = std::make_unique<GlProgram>(
       per_fragment_vertex_source(),
       per_fragment_fragment_source(static_cast<int>(lights_.size()), settings_.model.local_viewer,
-                                   settings_.model.two_sided));
+                                   settings_.model.two_sided, fog_glsl(scene.fog)));
   check_gl_error("building the scene's geometry and shaders");
 }
 
@@ -56,9 +57,11 @@ void GlSceneRenderer::draw(const GlView& view) const {
   glEnable(GL_NORMALIZE);
   load_gl_view(view);
   load_gl_lights(lights_, view.view, settings_.model);
+  load_gl_fog(scene_.fog);  // the per-fragment program reads the same state (gl_Fog)
   if (settings_.per_pixel) glUseProgram(program_->id());
   geometry_->draw();
   glUseProgram(0);
+  unload_gl_fog(scene_.fog);
   glDisable(GL_LIGHTING);
 }
 

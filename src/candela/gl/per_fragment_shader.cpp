@@ -35,13 +35,15 @@ void main() {
 )";
 }
 
-std::string per_fragment_fragment_source(int light_count, bool local_viewer, bool two_sided) {
+std::string per_fragment_fragment_source(int light_count, bool local_viewer, bool two_sided,
+                                         const std::string& fog) {
   // Spec section 2.14.1, for each light i:
   //   att_i spot_i [a_cm a_cli + (n . VP_pli) d_cm d_cli + f_i (n . h_i)^s_rm s_cm s_cli]
   // with att_i = 1/(k0 + k1 d + k2 d^2) for positional lights (1 if w = 0), spot_i =
   // (P_pliV . s_dli)^s_rli inside the cone (0 outside, 1 for cutoff 180), h_i = VP_pli + VP_e
   // normalised, VP_e = unit vector to the eye (local viewer) or (0, 0, 1), f_i = 1 if
-  // n . VP_pli > 0. The result is clamped to [0, 1] (section 2.14.6).
+  // n . VP_pli > 0. The result is clamped to [0, 1] (section 2.14.6), then fogged (section 3.10;
+  // `fog` defines fogged(), gl_fog.h).
   // One call per light with a constant index (llvmpipe runs a loop over gl_LightSource[i] with a
   // dynamic index several times slower); bit i of the skip mask is floor(mask / 2^i) mod 2.
   std::string calls;
@@ -89,16 +91,16 @@ vec3 light_term(gl_LightSourceParameters light, vec3 n, vec3 v) {{
   }}
   return att * term;
 }}
-void main() {{
+{}void main() {{
   vec3 n = normalize(v_normal);
   if (TWO_SIDED == 1 && !gl_FrontFacing) n = -n;
   vec3 v = LOCAL_VIEWER == 1 ? normalize(-v_position) : vec3(0.0, 0.0, 1.0);
   vec3 c = (gl_FrontFacing ? v_emission_front : v_emission_back) +
            v_ambient * gl_LightModel.ambient.rgb;
-{}  gl_FragColor = vec4(clamp(c, 0.0, 1.0), 1.0);
+{}  gl_FragColor = vec4(fogged(clamp(c, 0.0, 1.0)), 1.0);
 }}
 )",
-                     local_viewer ? 1 : 0, two_sided ? 1 : 0, calls);
+                     local_viewer ? 1 : 0, two_sided ? 1 : 0, fog, calls);
 }
 
 }  // namespace candela

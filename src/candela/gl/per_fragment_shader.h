@@ -10,7 +10,9 @@ namespace candela {
 
 std::string per_fragment_vertex_source();
 // `light_count` lights (GL_LIGHT0 ..), `local_viewer` and `two_sided` as
-// GL_LIGHT_MODEL_LOCAL_VIEWER and GL_LIGHT_MODEL_TWO_SIDE.
-std::string per_fragment_fragment_source(int light_count, bool local_viewer, bool two_sided);
+// GL_LIGHT_MODEL_LOCAL_VIEWER and GL_LIGHT_MODEL_TWO_SIDE; `fog` is the GLSL of gl_fog.h's
+// fog_glsl() (the function fogged()).
+std::string per_fragment_fragment_source(int light_count, bool local_viewer, bool two_sided,
+                                         const std::string& fog);
 
 }  // namespace candela

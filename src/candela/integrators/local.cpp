@@ -1,6 +1,7 @@
 #include "candela/integrators/local.h"
 
 #include "candela/core/log.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/render/pixel_driver.h"
 
 namespace candela {
@@ -31,6 +32,18 @@ void LocalIntegrator::prepare(const Scene& scene) {
   seed_ = scene.render.seed;
   if (settings.model == LocalSettings::Model::kBrdf && !is_black(scene.ambient))
     log_info("local: model brdf ignores the ambient term");
+  // OpenGL fog belongs to the OpenGL model; model brdf is in radiance units, where a physical
+  // medium is the counterpart.
+  fog_.reset();
+  if (settings.model == LocalSettings::Model::kOpenGL)
+    fog_ = scene.fog;
+  else
+    note_fog_ignored(scene, "local (model brdf)");
+  camera_desc_ = scene.camera;
+  if (!scene.media.empty())
+    log_warning(
+        "local: participating media (`media`, `medium`) are ignored: local shades the first hit "
+        "without attenuation (OpenGL's `fog` is the OpenGL model's counterpart)");
 }
 
 Color LocalIntegrator::shade(const Ray& ray, const std::optional<Hit>& hit,
@@ -41,7 +54,14 @@ Color LocalIntegrator::shade(const Ray& ray, const std::optional<Hit>& hit,
 
 Color LocalIntegrator::unclamped(const Ray& ray, const std::optional<Hit>& hit,
                                  uint64_t* rays_traced) const {
-  return hit ? shader_->shade(ray, *hit, 0, rays_traced) : shader_->background(ray.direction);
+  if (!hit) return shader_->background(ray.direction);
+  const Color c = shader_->shade(ray, *hit, 0, rays_traced);
+  if (!fog_) return c;
+  // OpenGL fogs each fragment after lighting, whose colour is clamped to [0, 1] first (OpenGL
+  // 2.1 sections 2.14.6 and 3.10); a pixel whose ray misses draws no fragment and keeps the
+  // background, unfogged, as glClear's colour is.
+  return apply_fog(*fog_, shader_->settings().clamp ? clamp01(c) : c,
+                   fog_distance(camera_desc_, hit->p));
 }
 
 void LocalIntegrator::render(Film& film, RenderControl& control) {

@@ -3,7 +3,9 @@
 // highlight only).
 //
 // Settings (render.local): model opengl|brdf, local_viewer, two_sided, shadows, clamp.
-// docs/INTEGRATORS.md documents them.
+// docs/INTEGRATORS.md documents them. With model opengl the scene's `fog` (OpenGL 2.1 section
+// 3.10; integrators/opengl_fog.h) is applied to each camera sample's clamped colour at the
+// distance from the eye to its hit; misses keep the background. Physical media are ignored.
 #pragma once
 
 #include <memory>
@@ -38,6 +40,8 @@ class LocalIntegrator : public Integrator {
   std::unique_ptr<Camera> camera_;
   std::unique_ptr<LocalShader> shader_;
   uint64_t seed_ = 0;
+  std::optional<Fog> fog_;  // the scene's fog with model opengl, else none
+  CameraDesc camera_desc_;  // the eye the fog distance is measured from
 };
 
 }  // namespace candela

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "candela/core/log.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 #include "candela/integrators/monte_carlo_setup.h"
@@ -50,6 +51,7 @@ void PathIntegrator::prepare(const Scene& scene) {
   filter_paths_ = expressions_.filter_paths;
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("path: the OpenGL ambient term is ignored (interreflection is computed instead)");
+  note_fog_ignored(scene, "path");
   if (mc_.lights->empty()) log_warning("path: the scene has no lights; the image will be black");
   for (const Material& m : scene.materials)
     if (const auto* p = std::get_if<PhongMaterial>(&m.model)) {

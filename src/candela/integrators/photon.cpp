@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "candela/core/log.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/render/lpe_tracker.h"
@@ -71,6 +72,7 @@ bool lambert_only(const Bsdf& bsdf) {
 void PhotonIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
   mc_.prepare(scene);
+  note_fog_ignored(scene, "photon");
   const double scene_radius = bounding_sphere_radius(mc_.accel->bounds());
 
   estimate_.k = static_cast<int>(setting_number(scene, "photon", "k"));

@@ -7,6 +7,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 #include "candela/radiosity/full_matrix.h"
@@ -111,6 +112,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   const uint64_t seed = scene.render.seed;
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("radiosity: the OpenGL ambient term is ignored (interreflection is computed instead)");
+  note_fog_ignored(scene, "radiosity");
 
   // The display mode and the light path expressions first: an expression that this method
   // cannot render exactly is refused before the solve.

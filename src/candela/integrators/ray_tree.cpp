@@ -58,6 +58,7 @@ void text(const RayTreeNode& n, const LocalShader& shader, std::string& out) {
   }
   if (n.transmittance != Color(1.0))
     out += fmt::format("{}  transmittance along the ray {}\n", pad, vec(n.transmittance));
+  if (n.fog >= 0.0) out += fmt::format("{}  fog factor along the ray {:.6g}\n", pad, n.fog);
   if (!n.pruned.empty()) out += fmt::format("{}  children not traced: {}\n", pad, n.pruned);
   for (const auto& c : n.children) text(*c, shader, out);
   out += fmt::format("{}  = radiance {}\n", pad, vec(n.radiance));
@@ -97,6 +98,7 @@ nlohmann::json to_json(const RayTreeNode& n, const LocalShader& shader) {
     j["background"] = js(n.local);
   }
   j["transmittance"] = js(n.transmittance);
+  if (n.fog >= 0.0) j["fog"] = n.fog;
   if (!n.pruned.empty()) j["pruned"] = n.pruned;
   auto& children = j["children"] = nlohmann::json::array();
   for (const auto& c : n.children) children.push_back(to_json(*c, shader));

@@ -25,12 +25,14 @@ struct RayTreeNode {
   Color weight{1.0};         // product of the k_r, k_t factors from the root to this ray
   Color local{0.0};          // local term at the hit (or the background for a miss)
   Color transmittance{1.0};  // Beer-Lambert attenuation along this ray (inside a dielectric)
+  double fog = -1.0;         // OpenGL fog factor f on this ray (-1: the scene has no fog)
   double fresnel = -1.0;     // F at a dielectric (-1 if none)
   bool total_internal_reflection = false;
   Color k_r{0.0}, k_t{0.0};  // weights of the reflected and refracted children
   std::vector<ShadowRayRecord> shadows;
   std::vector<std::unique_ptr<RayTreeNode>> children;
-  // transmittance * (local + k_r L_reflected + k_t L_refracted): the radiance this ray carries.
+  // transmittance * (local + k_r L_reflected + k_t L_refracted), then fogged
+  // (f L + (1 - f) C_f) with fog: the radiance this ray carries.
   Color radiance{0.0};
   std::string pruned;  // why a child was not traced ("max_depth", "min_weight"), if so
 };

@@ -2,6 +2,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/settings_schema.cpp
   ${CMAKE_CURRENT_LIST_DIR}/settings_catalogue.cpp
   ${CMAKE_CURRENT_LIST_DIR}/opengl_lighting.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/opengl_fog.cpp
   ${CMAKE_CURRENT_LIST_DIR}/local_shading.cpp
   ${CMAKE_CURRENT_LIST_DIR}/local.cpp
   ${CMAKE_CURRENT_LIST_DIR}/ray_tree.cpp

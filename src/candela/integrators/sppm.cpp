@@ -5,6 +5,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/photon/photon_tracer.h"
@@ -29,6 +30,7 @@ std::vector<SettingSpec> sppm_settings_schema() {
 void SppmIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
   mc_.prepare(scene);
+  note_fog_ignored(scene, "sppm");
   photons_per_pass_ = static_cast<uint64_t>(setting_number(scene, "sppm", "photons"));
   alpha_ = setting_number(scene, "sppm", "alpha");
   initial_radius_ = setting_number(scene, "sppm", "radius");

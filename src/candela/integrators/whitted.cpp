@@ -5,9 +5,11 @@
 #include <array>
 #include <cmath>
 
+#include "candela/core/log.h"
 #include "candela/core/overloaded.h"
 #include "candela/core/rng.h"
 #include "candela/integrators/local.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/materials/bsdf.h"
 #include "candela/materials/dielectric.h"
 #include "candela/materials/fresnel.h"
@@ -82,6 +84,15 @@ void WhittedIntegrator::prepare(const Scene& scene) {
   min_weight_ = setting_number(scene, "whitted", "min_weight");
   spp_ = scene.render.spp.value_or(1);
   lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
+  fog_.reset();
+  if (settings.model == LocalSettings::Model::kOpenGL)
+    fog_ = scene.fog;
+  else
+    note_fog_ignored(scene, "whitted (model brdf)");
+  if (!scene.media.empty())
+    log_warning(
+        "whitted: participating media (`media`, `medium`) are not attenuated yet: rays "
+        "cross them unchanged");
 }
 
 LpeTracker WhittedIntegrator::node_labels(const LpeCursor& cursor, const Color& weight) const {
@@ -121,9 +132,19 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
   const Color transmittance =
       segment_transmittance(material, hit->front_face, glm::length(hit->p - start));
+  // OpenGL fog on this segment (opengl_fog.h): the primary ray's distance from the eye, as `local`
+  // and `gl` measure it; a reflected or refracted ray's own length. The whole radiance the
+  // segment carries is blended, f L + (1 - f) C_f, so a reflection is fogged along both
+  // segments (for exp fog exactly exp(-density (d_0 + d_1)), Beer-Lambert along the path).
+  const double fog = fog_ ? fog_factor(*fog_, kind == RayTreeNode::Kind::kPrimary
+                                                  ? fog_distance(scene_->camera, hit->p)
+                                                  : glm::length(hit->p - start))
+                          : 1.0;
   if (automaton) {
-    // This node's terms, weighted as trace()'s caller weights them: weight * transmittance.
-    LpeTracker labels = node_labels(*lpe, weight * transmittance);
+    // This node's terms, weighted as trace()'s caller weights them: weight * transmittance, and
+    // the fog factor; the fog colour is light seen along this ray, as the background is.
+    if (fog_) node_labels(*lpe, weight).light((1.0 - fog) * fog_->color);
+    LpeTracker labels = node_labels(*lpe, weight * transmittance * fog);
     labels.light(terms.emission);
     labels.light_through(BsdfLobes{terms.diffuse, terms.glossy}, Color(1.0));
   }
@@ -143,6 +164,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->front_face = hit->front_face;
     node->local = L;
     node->transmittance = transmittance;
+    node->fog = fog_ ? fog : -1.0;
     node->fresnel = split.fresnel;
     node->total_internal_reflection = split.total_internal_reflection;
     node->k_r = split.k_r;
@@ -161,7 +183,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
       if (node) node->pruned = "max_depth";
       continue;
     }
-    const Color child_weight = weight * transmittance * child.k;
+    const Color child_weight = weight * transmittance * fog * child.k;
     if (max_component(child_weight) < min_weight_) {  // exercise 6.2: the contribution cut-off
       if (node) node->pruned = "min_weight";
       continue;
@@ -184,6 +206,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
                          automaton ? &child_lpe : nullptr);
   }
   L *= transmittance;
+  if (fog_) L = fog * L + (1.0 - fog) * fog_->color;
   if (node) node->radiance = L;
   return L;
 }

@@ -9,6 +9,10 @@
 //
 // Settings (render.whitted): the keys of `local` (shadows default true), min_weight,
 // area_samples; render.max_depth (default 8) limits the depth of the tree.
+//
+// OpenGL fog (`fog`, model opengl; opengl_fog.h) fogs every segment of the tree by its length
+// (the primary one by the distance from the eye, as `local`): L = f [T (L_local + k_r L_r +
+// k_t L_t)] + (1 - f) C_f. Rays that miss keep the background unfogged, as `local`'s do.
 #pragma once
 
 #include <memory>
@@ -78,6 +82,7 @@ class WhittedIntegrator : public Integrator {
   double min_weight_ = 1e-3;
   int spp_ = 1;
   RenderExpressions lpe_;
+  std::optional<Fog> fog_;  // the scene's fog with model opengl, else none
 };
 
 }  // namespace candela

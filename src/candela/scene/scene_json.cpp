@@ -179,7 +179,8 @@ Scene load_scene_document(const Json& document, const std::string& path,
   context.gltf_camera = &gltf_camera;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
-  root.check_keys({"camera", "render", "ambient", "materials", "lights", "objects", "shapes"});
+  root.check_keys(
+      {"camera", "render", "ambient", "fog", "materials", "lights", "objects", "shapes"});
 
   Scene scene;
   scene.path = path;
@@ -187,6 +188,7 @@ Scene load_scene_document(const Json& document, const std::string& path,
   if (root.has("camera")) read_camera(root.child("camera"), scene.camera);
   if (const auto render = root.optional("render")) read_render(*render, scene.render);
   scene.ambient = root.colour_or("ambient", scene.ambient);
+  if (const auto fog = root.optional("fog")) scene_json::read_fog(*fog, scene);
   if (const auto materials = root.optional("materials"))
     scene_json::read_materials(*materials, scene);
   const int file_material_count = static_cast<int>(scene.materials.size());

@@ -38,6 +38,9 @@ Transform read_shape_transform(const Node& node);
 void read_objects(const Node& node, Scene& scene, int file_material_count);
 void read_instance(const Node& shape, Scene& scene);
 
+// "fog": OpenGL 2.1 fog (scene_json_fog.cpp).
+void read_fog(const Node& node, Scene& scene);
+
 // An absolute path for a file named in the scene, relative to the scene file's folder.
 std::string resolve_path(const FileContext& context, const std::string& name);
 

@@ -8,6 +8,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_lights.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_textures.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_fog.cpp
   ${CMAKE_CURRENT_LIST_DIR}/conductor_presets.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangulate.cpp

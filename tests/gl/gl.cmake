@@ -12,7 +12,8 @@ function(candela_add_gl_test name)
                        PROPERTIES LABELS gl ENVIRONMENT "DISPLAY=")
 endfunction()
 
-candela_add_gl_test(gl_parity_test ${CMAKE_CURRENT_LIST_DIR}/gl_parity_test.cpp)
+candela_add_gl_test(gl_parity_test ${CMAKE_CURRENT_LIST_DIR}/gl_parity_test.cpp
+                    ${CMAKE_CURRENT_LIST_DIR}/gl_fog_test.cpp)
 candela_add_gl_test(gl_fixed_function_test ${CMAKE_CURRENT_LIST_DIR}/gl_fixed_function_test.cpp)
 candela_add_gl_test(gl_radiosity_test ${CMAKE_CURRENT_LIST_DIR}/gl_radiosity_test.cpp)
 candela_add_gl_test(native_emitter_gl_test ${CMAKE_CURRENT_LIST_DIR}/native_emitter_gl_test.cpp)

@@ -20,12 +20,12 @@ Fog make_fog(Fog::Mode mode, double density, double start, double end) {
 
 TEST(OpenGLFog, LinearIsEndMinusZOverEndMinusStartClamped) {
   const Fog fog = make_fog(Fog::Mode::kLinear, 1.0, 2.0, 10.0);
-  EXPECT_DOUBLE_EQ(fog_factor(fog, 2.0), 1.0);         // at start: no fog
-  EXPECT_DOUBLE_EQ(fog_factor(fog, 10.0), 0.0);        // at end: all fog
-  EXPECT_DOUBLE_EQ(fog_factor(fog, 4.0), 6.0 / 8.0);   // (10 - 4) / (10 - 2)
+  EXPECT_DOUBLE_EQ(fog_factor(fog, 2.0), 1.0);        // at start: no fog
+  EXPECT_DOUBLE_EQ(fog_factor(fog, 10.0), 0.0);       // at end: all fog
+  EXPECT_DOUBLE_EQ(fog_factor(fog, 4.0), 6.0 / 8.0);  // (10 - 4) / (10 - 2)
   EXPECT_DOUBLE_EQ(fog_factor(fog, 7.5), 2.5 / 8.0);
-  EXPECT_DOUBLE_EQ(fog_factor(fog, 0.5), 1.0);         // nearer than start: 1.1875 clamped
-  EXPECT_DOUBLE_EQ(fog_factor(fog, 25.0), 0.0);        // beyond end: -1.875 clamped
+  EXPECT_DOUBLE_EQ(fog_factor(fog, 0.5), 1.0);   // nearer than start: 1.1875 clamped
+  EXPECT_DOUBLE_EQ(fog_factor(fog, 25.0), 0.0);  // beyond end: -1.875 clamped
   // end < start is allowed by OpenGL: the fog thins with distance.
   const Fog reversed = make_fog(Fog::Mode::kLinear, 1.0, 10.0, 2.0);
   EXPECT_DOUBLE_EQ(fog_factor(reversed, 4.0), (2.0 - 4.0) / (2.0 - 10.0));

@@ -21,8 +21,8 @@ TEST(SceneJsonFog, EmptyObjectIsOpenGLsInitialState) {
 }
 
 TEST(SceneJsonFog, Values) {
-  const Scene linear = load(with(
-      "/fog", R"({"mode": "linear", "color": [0.5, 0.6, 0.7], "start": 2, "end": 12.5})"));
+  const Scene linear = load(
+      with("/fog", R"({"mode": "linear", "color": [0.5, 0.6, 0.7], "start": 2, "end": 12.5})"));
   EXPECT_EQ(linear.fog->mode, Fog::Mode::kLinear);
   EXPECT_EQ(linear.fog->color, Color(0.5, 0.6, 0.7));
   EXPECT_EQ(linear.fog->start, 2.0);
@@ -56,8 +56,7 @@ TEST(SceneJsonFog, UnknownKeyHasDidYouMean) {
 }
 
 TEST(SceneJsonFog, BadValues) {
-  EXPECT_EQ(error_of(with("/fog", "[1, 2]")),
-            "scene.json: /fog: expected an object, found [1,2]");
+  EXPECT_EQ(error_of(with("/fog", "[1, 2]")), "scene.json: /fog: expected an object, found [1,2]");
   EXPECT_EQ(error_of(with("/fog", R"({"density": -0.5})")),
             "scene.json: /fog/density: expected a number >= 0, found -0.5");
   EXPECT_EQ(error_of(with("/fog", R"({"color": [0.5, 1.5, 0]})")),

@@ -155,3 +155,43 @@ TEST(LocalFog, ModelBrdfIgnoresFogAndSaysSo) {
 
 }  // namespace
 }  // namespace candela
+
+namespace candela {
+namespace {
+
+TEST(LocalFog, PhysicallyBasedIntegratorsIgnoreFogAndSaySo) {
+  // path, photon, sppm and radiosity render bit-identically with and without `fog` (fixed seeds)
+  // and log one line naming themselves. A floor and a wall under a point light, small settings.
+  const std::string clear = R"({
+    "camera": {"position": [0, 1, 4], "look_at": [0, 0.5, 0], "fov": 40, "resolution": [16, 12]},
+    "render": {"spp": 2, "photon": {"count": 20000, "caustic_count": 0, "gather_rays": 2},
+               "sppm": {"photons": 5000}, "radiosity": {"patches": 50, "display": "flat"}},
+    "materials": {"white": {"type": "diffuse", "albedo": [0.6, 0.6, 0.6]}},
+    "lights": [{"type": "point", "position": [0.5, 2, 1.5], "intensity": [3, 3, 3]}],
+    "shapes": [
+      {"type": "quad", "vertices": [[-3, 0, -3], [-3, 0, 3], [3, 0, 3], [3, 0, -3]], "material": "white"},
+      {"type": "quad", "vertices": [[-3, 0, -2], [3, 0, -2], [3, 3, -2], [-3, 3, -2]], "material": "white"}]
+  })";
+  const std::string foggy = std::string(clear).insert(1, R"("fog": {"density": 0.3}, )");
+  for (const char* integrator : {"path", "photon", "sppm", "radiosity"}) {
+    const auto render_with = [&](const std::string& json) {
+      Scene scene = load_scene_from_string(json, "test.json");
+      scene.render.integrator = integrator;
+      RenderControl control;
+      return std::move(render_scene(scene, control).film);
+    };
+    ::testing::internal::CaptureStderr();
+    const auto fogged = render_with(foggy);
+    const std::string log = ::testing::internal::GetCapturedStderr();
+    const auto plain = render_with(clear);
+    for (int y = 0; y < 12; ++y)
+      for (int x = 0; x < 16; ++x)
+        ASSERT_EQ(fogged->pixel(x, y), plain->pixel(x, y)) << integrator << " " << x << ", " << y;
+    const std::string line = fmt::format("{}: `fog` is OpenGL's fog", integrator);
+    EXPECT_NE(log.find(line), std::string::npos) << log;
+    EXPECT_EQ(log.find(line), log.rfind(line)) << integrator << " says it more than once";
+  }
+}
+
+}  // namespace
+}  // namespace candela

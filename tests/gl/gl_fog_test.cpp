@@ -13,6 +13,8 @@
 #include <cstdio>
 #include <functional>
 
+#include "candela/gl/gl_api.h"
+#include "candela/gl/headless_context.h"
 #include "candela/integrators/opengl_fog.h"
 #include "gl_test_util.h"
 
@@ -49,6 +51,14 @@ std::string fog_scene(const std::string& fog) {
     {"type": "sphere", "center": [-1.2, 0.7, -6], "radius": 0.7, "material": "gold"}
   ]
 })";
+}
+
+// Whether this OpenGL has GL_NV_fog_distance (gl_fog.cpp asks for GL_EYE_RADIAL_NV with it).
+bool radial_fog_available() {
+  HeadlessGlContext context(1, 1, HeadlessGlContext::Format::kRgba8);
+  const auto* list = reinterpret_cast<const char*>(glGetString(GL_EXTENSIONS));
+  return list && std::string(" ").append(list).append(" ").find(" GL_NV_fog_distance ") !=
+                     std::string::npos;
 }
 
 // The largest per-channel |a - (f b + (1 - f) C_f)| x 255 over the pixels where include(x, y),
@@ -122,6 +132,10 @@ void expect_fog_parity(const std::string& mode, const std::string& fog) {
   EXPECT_GT(d.compared, 2000);
   EXPECT_LE(d.max_255, 2.0);
   EXPECT_LT(f_min, 0.5);
+  if (!radial_fog_available()) {
+    std::printf("GL_NV_fog_distance is missing: fixed-function fog uses |z_eye|, not checked\n");
+    return;
+  }
   EXPECT_LE(ff_spheres, 2.0);
   EXPECT_GT(ff_eye_plane, ff_spheres + 1.0);
 }

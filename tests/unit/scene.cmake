@@ -7,4 +7,5 @@ candela_add_test(scene_test
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/density_grid_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_media_test.cpp
 )

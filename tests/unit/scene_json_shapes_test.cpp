@@ -26,7 +26,7 @@ TEST(SceneJsonShapes, TypeAndKeys) {
   EXPECT_EQ(error_of(with_shape(
                 R"({"type": "sphere", "radius": 1, "vertices": [], "material": "white"})")),
             "scene.json: /shapes/0/vertices: unknown key; valid keys: type, center, radius, "
-            "material, transform");
+            "material, transform, interior, exterior");
   EXPECT_EQ(error_of(with("/shapes", "{}")),
             "scene.json: /shapes: expected an array of shapes, found {}");
 }

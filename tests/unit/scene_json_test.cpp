@@ -54,7 +54,7 @@ TEST(SceneJson, UnknownTopLevelKeySuggests) {
   s["shape"] = J::array();
   EXPECT_EQ(error_of(s),
             "scene.json: /shape: unknown key; did you mean 'shapes'? valid keys: "
-            "camera, render, ambient, materials, lights, objects, shapes");
+            "camera, render, ambient, materials, lights, objects, shapes, media, medium");
 }
 
 TEST(SceneJson, CameraIsRequired) {

@@ -65,6 +65,12 @@ SpecularSplit specular_split(const Material& material, const Scene& scene, const
                    // scattering); it cancels for a ray that enters and leaves the same medium.
                    s.k_t = (1.0 - s.fresnel) * at_uv(m.tint) *
                            (radiance_scaling ? 1.0 / (d.eta * d.eta) : 1.0);
+                 },
+                 // An index-matched media boundary: straight through with weight 1.
+                 [&](const InterfaceMaterial&) {
+                   s.fresnel = 0.0;
+                   s.refracted = -wo;
+                   s.k_t = Color(1.0);
                  }},
       material.model);
   return s;

@@ -9,6 +9,7 @@ namespace candela {
 bool is_perfectly_specular(const Material& material) {
   if (std::holds_alternative<MirrorMaterial>(material.model)) return true;
   if (std::holds_alternative<DielectricMaterial>(material.model)) return true;
+  if (std::holds_alternative<InterfaceMaterial>(material.model)) return true;
   if (const auto* c = std::get_if<ConductorMaterial>(&material.model)) return c->roughness <= 0.0;
   return false;
 }

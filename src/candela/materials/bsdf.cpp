@@ -80,6 +80,11 @@ Bsdf::Bsdf(const Material& material, const Scene& scene, const Vec2& uv, const V
                         [&](const RoughMaterial& m) {
                           use(RoughBsdf(at_uv(m.base), std::clamp(m.metallic, 0.0, 1.0),
                                         ggx_alpha(m.roughness)));
+                        },
+                        // An index-matched boundary: a dielectric of ior 1 transmits straight
+                        // through with weight 1 (F = 0); `path` skips it altogether.
+                        [&](const InterfaceMaterial&) {
+                          use(DielectricBsdf{Color(1.0), 1.0, false, front_face});
                         }},
              material.model);
 }

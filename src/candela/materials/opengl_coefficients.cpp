@@ -23,6 +23,7 @@ OpenGLCoefficients opengl_coefficients(const Material& material, const Scene& sc
                  [](const MirrorMaterial&) { return OpenGLCoefficients{}; },
                  [](const DielectricMaterial&) { return OpenGLCoefficients{}; },
                  [](const ConductorMaterial&) { return OpenGLCoefficients{}; },
+                 [](const InterfaceMaterial&) { return OpenGLCoefficients{}; },
                  [&](const RoughMaterial& m) {
                    // glTF metallic-roughness mapped to Blinn-Phong: diffuse = base (1 - metallic),
                    // specular = F0 = mix(0.04, base, metallic) (glTF 2.0 Appendix B), and the

@@ -19,16 +19,9 @@
 #include "candela/geometry/accel.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/materials/bsdf.h"
+#include "candela/media/scene_media.h"
 
 namespace candela {
-
-// The media on the two sides of a surface, as indices into the scene's media (-1: vacuum).
-// Empty until participating media land (DESIGN.md section 5); every interaction carries it so
-// that media change no integrator's vertex code.
-struct MediumInterface {
-  int inside = -1;   // behind the front side (the interior of a closed shape)
-  int outside = -1;  // in front of the front side
-};
 
 // A BSDF-sampled bounce.
 struct BsdfBounce {
@@ -70,7 +63,15 @@ class SurfaceInteraction {
   Vec3 n_side;  // hit.n_side(): the geometric normal on the side of wo
   const Material* material;
   Bsdf bsdf;
+  // The media on its two sides (media/scene_media.h): integrators that track media set it from
+  // SceneMedia::interface_of(hit); empty (no transition) otherwise.
   MediumInterface media;
+
+  // The medium a ray continues in after this vertex in direction wi (reflected: the medium it
+  // came from; transmitted through a boundary: the other side's), given the ray's `current`.
+  int medium_after(const Vec3& wi, int current) const {
+    return media.after(wi, hit.n_geo, current);
+  }
 
   // Radiance emitted towards wo (the material's emission on its emitting sides).
   Color emitted() const { return emitted_radiance(*material, hit.n_geo, wo); }

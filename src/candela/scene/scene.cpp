@@ -10,7 +10,8 @@ const char* material_type_name(const MaterialModel& m) {
                                [](const MirrorMaterial&) { return "mirror"; },
                                [](const DielectricMaterial&) { return "dielectric"; },
                                [](const ConductorMaterial&) { return "conductor"; },
-                               [](const RoughMaterial&) { return "rough"; }},
+                               [](const RoughMaterial&) { return "rough"; },
+                               [](const InterfaceMaterial&) { return "interface"; }},
                     m);
 }
 

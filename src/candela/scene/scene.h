@@ -152,8 +152,14 @@ struct RoughMaterial {
   double roughness = 0.5;
   double metallic = 0.0;
 };
-using MaterialModel = std::variant<DiffuseMaterial, PhongMaterial, MirrorMaterial,
-                                   DielectricMaterial, ConductorMaterial, RoughMaterial>;
+// An index-matched, invisible boundary of a medium (DESIGN.md section 5, `interface`): light
+// passes straight through with weight 1; `path` skips it like pbrt-v4's null-BSDF surfaces
+// (SkipIntersection), so it is no scattering event. Other integrators see a smooth dielectric
+// of ior 1 (straight delta transmission).
+struct InterfaceMaterial {};
+using MaterialModel =
+    std::variant<DiffuseMaterial, PhongMaterial, MirrorMaterial, DielectricMaterial,
+                 ConductorMaterial, RoughMaterial, InterfaceMaterial>;
 
 struct Material {
   std::string name;
@@ -271,10 +277,10 @@ struct Medium {
   Color sigma_s{0.0};
   double g = 0.0;
   // grid only
-  std::string file;                 // absolute path of the .vdb file, empty when inline
+  std::string file;  // absolute path of the .vdb file, empty when inline
   std::string grid_name = "density";
   DensityGrid density;
-  Mat4 to_world{1.0};               // medium -> world ("transform"), affine and invertible
+  Mat4 to_world{1.0};  // medium -> world ("transform"), affine and invertible
 };
 
 // OpenGL 2.1 fog (spec section 3.10, GL_FOG) for the OpenGL model: `local`, `whitted` (model

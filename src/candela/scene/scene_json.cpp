@@ -179,7 +179,8 @@ Scene load_scene_document(const Json& document, const std::string& path,
   context.gltf_camera = &gltf_camera;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
-  root.check_keys({"camera", "render", "ambient", "materials", "lights", "objects", "shapes"});
+  root.check_keys({"camera", "render", "ambient", "materials", "lights", "objects", "shapes",
+                   "media", "medium"});
 
   Scene scene;
   scene.path = path;
@@ -189,6 +190,9 @@ Scene load_scene_document(const Json& document, const std::string& path,
   scene.ambient = root.colour_or("ambient", scene.ambient);
   if (const auto materials = root.optional("materials"))
     scene_json::read_materials(*materials, scene);
+  if (const auto media = root.optional("media")) scene_json::read_media(*media, scene);
+  if (const auto medium = root.optional("medium"))
+    scene.medium = scene_json::find_medium(*medium, scene);
   const int file_material_count = static_cast<int>(scene.materials.size());
   if (const auto lights = root.optional("lights")) scene_json::read_lights(*lights, scene);
   if (const auto objects = root.optional("objects"))

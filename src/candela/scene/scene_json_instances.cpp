@@ -53,6 +53,11 @@ void read_objects(const Node& node, Scene& scene, int file_material_count) {
     read_shapes(shapes, scene, file_material_count);
     object.shapes = std::move(scene.shapes);
     scene.shapes = std::move(outer);
+    for (std::size_t i = 0; i < count; ++i)
+      for (const char* key : {"interior", "exterior"})
+        if (shapes.at(i).has(key))
+          shapes.at(i).child(key).fail(
+              "media in instanced objects are not supported; place this shape under \"shapes\"");
     object.emissive = object_emits(scene, object);
     if (object.emissive)
       shapes.warn(fmt::format(

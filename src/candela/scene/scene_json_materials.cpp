@@ -9,11 +9,12 @@ namespace candela::scene_json {
 
 namespace {
 
-const std::vector<std::string> kMaterialTypes = {"diffuse",    "phong",     "mirror",
-                                                 "dielectric", "conductor", "rough"};
+const std::vector<std::string> kMaterialTypes = {"diffuse",   "phong", "mirror",   "dielectric",
+                                                 "conductor", "rough", "interface"};
 
 std::vector<std::string> material_keys(const std::string& type) {
   std::vector<std::string> keys = {"type"};
+  if (type == "interface") return keys;  // invisible: neither reflects nor emits
   if (type == "diffuse") keys.insert(keys.end(), {"albedo"});
   if (type == "phong")
     keys.insert(keys.end(), {"ambient", "diffuse", "specular", "shininess", "reflect"});
@@ -88,6 +89,7 @@ MaterialModel read_model(const Node& node, const std::string& type, Scene& scene
     return d;
   }
   if (type == "conductor") return read_conductor(node);
+  if (type == "interface") return InterfaceMaterial{};
   RoughMaterial r;  // "rough": the type was checked against kMaterialTypes
   r.base = reflectance_param_or(node, "base", r.base, scene);
   r.roughness = node.number_or("roughness", r.roughness, closed(0.0, 1.0));

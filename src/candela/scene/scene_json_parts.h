@@ -38,6 +38,13 @@ Transform read_shape_transform(const Node& node);
 void read_objects(const Node& node, Scene& scene, int file_material_count);
 void read_instance(const Node& shape, Scene& scene);
 
+// "media": name -> {type, sigma_a, sigma_s, g, ...} (scene_json_media.cpp); before "shapes".
+void read_media(const Node& node, Scene& scene);
+// The index of the medium a string node names; else "unknown medium 'x'; ... defined media: ...".
+int find_medium(const Node& node, const Scene& scene);
+// A shape's "interior" and "exterior" into out (after its geometry: a mesh must be closed).
+void read_shape_media(const Node& shape, const Scene& scene, Shape& out);
+
 // An absolute path for a file named in the scene, relative to the scene file's folder.
 std::string resolve_path(const FileContext& context, const std::string& name);
 

@@ -31,6 +31,7 @@ std::vector<std::string> shape_keys(const std::string& type) {
   if (type == "mesh") keys.insert(keys.end(), {"positions", "indices", "normals", "uvs"});
   if (type == "obj" || type == "ply" || type == "gltf") keys.insert(keys.end(), {"file"});
   keys.insert(keys.end(), {"material", "transform"});
+  if (type != "gltf") keys.insert(keys.end(), {"interior", "exterior"});
   return keys;
 }
 
@@ -362,6 +363,7 @@ void read_shapes(const Node& node, Scene& scene, int file_material_count) {
       if (transform) transform_mesh(mesh, *transform);
       out.geometry = std::move(mesh);
     }
+    read_shape_media(shape, scene, out);
     scene.shapes.push_back(std::move(out));
   }
 }

@@ -6,6 +6,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/convert_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_media.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_lights.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_textures.cpp

@@ -1,0 +1,82 @@
+// Which medium a ray is in (docs/SCENE_FORMAT.md, "Media", tracking rules). pbrt-v4's model
+// (pbrt 4e section 11.4, MediumInterface): every shape with an `interior` or `exterior` is a
+// boundary with a medium on each side; crossing it towards its inside puts the ray in the
+// interior, towards its outside in the exterior. A shape with neither changes nothing (the ray
+// keeps its medium through it: a wall standing in fog, glass without an interior). An exterior
+// left as kEnclosingMedium is resolved once here, at prepare time, by a point-in-shape test: the
+// medium at a point just outside the shape, found by casting a ray and looking at the first
+// boundary it meets (the back of a boundary: its inside; the front: its outside), ignoring the
+// shape itself; with no boundary hit, the top-level `medium`. The camera's medium is found the
+// same way. Nested shapes thus get the medium of the shape around them; for overlapping
+// interiors the boundary crossed last decides (documented).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "candela/core/rng.h"
+#include "candela/geometry/accel.h"
+#include "candela/media/medium.h"
+#include "candela/scene/scene.h"
+
+namespace candela {
+
+// The media on the two sides of a surface, as indices into the scene's media (kNoMedium:
+// vacuum). `transition` false: the surface is no boundary and a ray keeps its medium.
+struct MediumInterface {
+  int inside = kNoMedium;   // behind the outside (the interior of the closed shape)
+  int outside = kNoMedium;  // in front
+  bool transition = false;
+  bool inside_is_back = true;  // the inside lies behind the front side (false: inward normals)
+
+  // The medium a ray continues in after crossing or leaving the surface in direction w (n_geo:
+  // the front-side geometric normal); `current` when the surface is no boundary.
+  int after(const Vec3& w, const Vec3& n_geo, int current) const {
+    if (!transition) return current;
+    const bool towards_back = glm::dot(w, n_geo) < 0.0;
+    return towards_back == inside_is_back ? inside : outside;
+  }
+};
+
+class SceneMedia {
+ public:
+  // Resolves exteriors and the camera's medium (accel: the scene's, for point-in-shape tests).
+  void prepare(const Scene& scene, const Accel& accel);
+
+  // No medium anywhere: integrators take their medium-free code path.
+  bool empty() const { return media_.empty() || !any_; }
+  const PreparedMedium* medium(int index) const {
+    return index >= 0 ? &media_[static_cast<std::size_t>(index)] : nullptr;
+  }
+  int camera_medium() const { return camera_medium_; }
+  // The interface of the shape a hit lies on (no transition on instanced geometry).
+  const MediumInterface& interface_of(const Hit& h) const {
+    static const MediumInterface none;
+    return h.shape >= 0 ? interfaces_[static_cast<std::size_t>(h.shape)] : none;
+  }
+  bool is_interface_material(const Hit& h) const {
+    return std::holds_alternative<InterfaceMaterial>(scene_->materials[h.material].model);
+  }
+  // The medium at point p (a ray cast from p, see above), ignoring shape `skip`.
+  int medium_at(const Vec3& p, int skip = -1) const;
+
+  // Transmittance of a shadow ray from surface or medium point p (n_geo: its geometric normal,
+  // 0 in a medium) towards `target` (or along direction `target` to infinity when `infinite`),
+  // starting in `medium`: the product over the media it crosses (exact or ratio tracking),
+  // through `interface` surfaces; 0 if any other surface blocks it. Counts rays in *rays.
+  Color shadow_transmittance(const Vec3& p, const Vec3& n_geo, const Vec3& target, bool infinite,
+                             int in_medium, Pcg32& rng, uint64_t* rays) const;
+
+ private:
+  int resolve_exterior(int shape, std::vector<int>& state);
+
+  const Scene* scene_ = nullptr;
+  const Accel* accel_ = nullptr;
+  std::vector<PreparedMedium> media_;
+  std::vector<MediumInterface> interfaces_;  // per Scene::shapes
+  int camera_medium_ = kNoMedium;
+  bool any_ = false;
+  bool has_interface_surfaces_ = false;
+};
+
+}  // namespace candela

@@ -40,6 +40,12 @@ void read_instance(const Node& shape, Scene& scene);
 
 // "fog": OpenGL 2.1 fog (scene_json_fog.cpp).
 void read_fog(const Node& node, Scene& scene);
+// "media": name -> {type, sigma_a, sigma_s, g, ...} (scene_json_media.cpp); before "shapes".
+void read_media(const Node& node, Scene& scene);
+// The index of the medium a string node names; else "unknown medium 'x'; ... defined media: ...".
+int find_medium(const Node& node, const Scene& scene);
+// A shape's "interior" and "exterior" into out (after its geometry: a mesh must be closed).
+void read_shape_media(const Node& shape, const Scene& scene, Shape& out);
 
 // An absolute path for a file named in the scene, relative to the scene file's folder.
 std::string resolve_path(const FileContext& context, const std::string& name);

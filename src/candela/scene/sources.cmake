@@ -1,10 +1,12 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/scene.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/density_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_reader.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/convert_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_media.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_lights.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_textures.cpp

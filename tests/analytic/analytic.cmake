@@ -1,7 +1,8 @@
 candela_add_test(local_render_test ${CMAKE_CURRENT_LIST_DIR}/local_render_test.cpp
                  ${CMAKE_CURRENT_LIST_DIR}/local_fog_test.cpp)
 candela_add_test(whitted_test ${CMAKE_CURRENT_LIST_DIR}/whitted_test.cpp
-                 ${CMAKE_CURRENT_LIST_DIR}/whitted_fog_test.cpp)
+                 ${CMAKE_CURRENT_LIST_DIR}/whitted_fog_test.cpp
+                 ${CMAKE_CURRENT_LIST_DIR}/whitted_media_test.cpp)
 # `path` (src/candela/integrators/path.h) against FORMULAS.md section 5, the Cornell reference
 # and `local`; its progressive passes, checkpoints and AOVs.
 candela_add_test(path_test ${CMAKE_CURRENT_LIST_DIR}/path_test.cpp

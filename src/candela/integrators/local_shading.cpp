@@ -46,19 +46,45 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
                               const LocalLight& light, const Hit& hit, const Vec3& n,
                               const Vec3& n_toward_eye, const Vec3& wo, const Vec3& v,
                               int record_id, uint64_t* rays_traced,
-                              std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms) const {
+                              std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms,
+                              int medium, Pcg32* rng) const {
   const LightGeometry g = light_geometry(light, hit.p);
   if (g.attenuation * g.spot == 0.0) return Color(0.0);
   bool lit = true;
+  Color tr(1.0);  // transmittance of participating media from the light (set_media)
+  const bool directional = light.kind == LocalLight::Kind::kDirectional;
+  const bool in_media = media_ && !media_->empty();
   if (settings_.shadows && glm::dot(n, g.to_light) > 0.0) {
-    const bool directional = light.kind == LocalLight::Kind::kDirectional;
     const Ray shadow = directional ? spawn_ray(hit.p, n_toward_eye, g.to_light)
                                    : shadow_ray_to(hit.p, n_toward_eye, light.position);
-    lit = !accel_.occluded(shadow);
-    ++*rays_traced;
+    if (in_media) {
+      tr = media_->shadow_transmittance(hit.p, n_toward_eye,
+                                        directional ? g.to_light : light.position, directional,
+                                        medium, *rng, rays_traced);
+      lit = !is_black(tr);
+    } else {
+      lit = !accel_.occluded(shadow);
+      ++*rays_traced;
+    }
     if (shadow_log)
       shadow_log->push_back(
           ShadowRayRecord{record_id, directional ? hit.p + g.to_light : light.position, !lit});
+  } else if (in_media && glm::dot(n, g.to_light) > 0.0) {
+    // No shadow rays: the point's own medium along the straight segment to the light.
+    if (const PreparedMedium* m = media_->medium(medium))
+      tr = m->transmittance(spawn_ray(hit.p, n_toward_eye, g.to_light),
+                            directional ? kInfinity : g.distance, *rng);
+  }
+  if (tr != Color(1.0) && lit) {
+    // Attenuated by a medium: the light's diffuse and specular parts scaled by tr.
+    if (settings_.model == LocalSettings::Model::kOpenGL) {
+      const OpenGLLightParts p = opengl_light_parts(k, light, g, n, v, true);
+      if (terms) {
+        terms->diffuse += p.scale * (p.ambient + tr * p.diffuse);
+        terms->glossy += p.scale * tr * p.specular;
+      }
+      return p.scale * (p.ambient + tr * (p.diffuse + p.specular));
+    }
   }
   if (settings_.model == LocalSettings::Model::kOpenGL) {
     if (terms) {
@@ -71,19 +97,19 @@ Color LocalShader::light_term(const Material& material, const OpenGLCoefficients
   const double cos_i = glm::dot(n, g.to_light);
   if (!lit || cos_i <= 0.0) return Color(0.0);
   // L_o = f_r E with E = I f(d) spot cos(theta_i).
-  const Color e = light.diffuse * (g.attenuation * g.spot * cos_i);
+  const Color e = tr * light.diffuse * (g.attenuation * g.spot * cos_i);
   if (terms) {
     const BsdfLobes lobes = eval_brdf_lobes(material, scene_, hit.uv, wo, g.to_light, n);
     terms->diffuse += lobes.diffuse * e;
     terms->glossy += lobes.glossy * e;
   }
   return eval_brdf(material, scene_, hit.uv, wo, g.to_light, n) * light.diffuse *
-         (g.attenuation * g.spot * cos_i);
+         (g.attenuation * g.spot * cos_i) * tr;
 }
 
 Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
                          std::vector<ShadowRayRecord>* shadow_log, bool secondary,
-                         LocalTerms* terms) const {
+                         LocalTerms* terms, int medium) const {
   const Material& material = scene_.materials[hit.material];
   const bool brdf = settings_.model == LocalSettings::Model::kBrdf;
   const Vec3 n = facing_normal(hit);
@@ -105,12 +131,14 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
                             ? !is_perfectly_specular(material)
                             : !(is_black(k.ambient) && is_black(k.diffuse) && is_black(k.specular));
   if (!responds) return c;
+  // Ratio tracking through grid media (set_media) draws from this; unused otherwise.
+  Pcg32 rng(pattern, static_cast<uint64_t>(hit.primitive) + 1);
   for (size_t i = 0; i < lights_.size(); ++i) {
     // The point standing for an emitter does not light the emitter itself (a convex or flat
     // emitter cannot; DESIGN.md section 3), but it lights the other faces of its shape.
     if (regions_.is_own(lights_[i], hit.shape, hit.primitive)) continue;
     c += light_term(material, k, lights_[i], hit, n, n_toward_eye, wo, v, static_cast<int>(i),
-                    rays_traced, shadow_log, terms);
+                    rays_traced, shadow_log, terms, medium, &rng);
   }
   for (size_t e = 0; e < emitters_.size(); ++e) {
     const Emitter& emitter = emitters_[e];
@@ -130,7 +158,7 @@ Color LocalShader::shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint6
           spot_emitter(y.p, facing ? y.n : -y.n, emitter.radiance * (emitter.area / n_samples),
                        emitter.shape, regions_.region(emitter.shape, y.primitive));
       c += light_term(material, k, l, hit, n, n_toward_eye, wo, v, -1 - static_cast<int>(e),
-                      rays_traced, shadow_log, terms);
+                      rays_traced, shadow_log, terms, medium, &rng);
     }
   }
   return c;

@@ -19,6 +19,7 @@
 #include "candela/lights/environment.h"
 #include "candela/lights/local_lights.h"
 #include "candela/materials/opengl_coefficients.h"
+#include "candela/media/scene_media.h"
 #include "candela/scene/scene.h"
 
 namespace candela {
@@ -62,9 +63,16 @@ class LocalShader {
   // `secondary`: the ray is a reflected or refracted one, whose viewer is along the ray
   // (Whitted 1980), not the eye.
   // With `terms` non-null the same term is also returned split by event into *terms.
+  // `medium`: the medium the shading point sits in on the side of the ray (with set_media).
   Color shade(const Ray& ray, const Hit& hit, uint32_t pattern, uint64_t* rays_traced,
               std::vector<ShadowRayRecord>* shadow_log = nullptr, bool secondary = false,
-              LocalTerms* terms = nullptr) const;
+              LocalTerms* terms = nullptr, int medium = kNoMedium) const;
+
+  // Participating media for `whitted` (null: none, the default): each light's diffuse and
+  // specular parts are scaled by the transmittance from the light to the point (the shadow
+  // ray's, through `interface` surfaces, with shadows; the point's medium over the straight
+  // segment without). OpenGL's per-light ambient part is not attenuated.
+  void set_media(const SceneMedia* media) { media_ = media; }
 
   // The normal on the side the ray arrived from, as the local term uses it (two-sided lighting).
   Vec3 facing_normal(const Hit& hit) const;
@@ -77,7 +85,8 @@ class LocalShader {
   Color light_term(const Material& material, const OpenGLCoefficients& k, const LocalLight& light,
                    const Hit& hit, const Vec3& n, const Vec3& n_toward_eye, const Vec3& wo,
                    const Vec3& v, int record_id, uint64_t* rays_traced,
-                   std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms) const;
+                   std::vector<ShadowRayRecord>* shadow_log, LocalTerms* terms, int medium,
+                   Pcg32* rng) const;
   const Scene& scene_;
   const Accel& accel_;
   const Camera& camera_;
@@ -87,6 +96,7 @@ class LocalShader {
   std::vector<Emitter> emitters_;
   Environment environment_;
   EmitterRegions regions_;  // the faces each emitter's light leaves out
+  const SceneMedia* media_ = nullptr;
 };
 
 }  // namespace candela

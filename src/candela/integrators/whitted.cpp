@@ -95,10 +95,16 @@ void WhittedIntegrator::prepare(const Scene& scene) {
     fog_ = scene.fog;
   else
     note_fog_ignored(scene, "whitted (model brdf)");
-  if (!scene.media.empty())
-    log_warning(
-        "whitted: participating media (`media`, `medium`) are not attenuated yet: rays "
-        "cross them unchanged");
+  media_ = SceneMedia();
+  if (!scene.media.empty()) {
+    media_.prepare(scene, *accel_);
+    if (!media_.empty()) {
+      shader_->set_media(&media_);
+      log_info(
+          "whitted: participating media attenuate every ray and shadow ray by their "
+          "transmittance; no in-scattering (light scattered towards the eye is not computed)");
+    }
+  }
 }
 
 LpeTracker WhittedIntegrator::node_labels(const LpeCursor& cursor, const Color& weight) const {
@@ -109,7 +115,7 @@ LpeTracker WhittedIntegrator::node_labels(const LpeCursor& cursor, const Color& 
 
 Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
                                const Color& weight, uint32_t pattern, uint64_t* rays_traced,
-                               RayTreeNode* node, const LpeCursor* lpe) const {
+                               RayTreeNode* node, const LpeCursor* lpe, int medium) const {
   using lpe::Event;
   const lpe::Automaton* automaton = lpe ? lpe_.automaton.get() : nullptr;
   ++*rays_traced;
@@ -121,8 +127,17 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->direction = ray.direction;
     node->weight = weight;
   }
+  // The participating medium along this segment (Beer-Lambert or ratio tracking), from the
+  // surface point or eye `start`; null without media.
+  const PreparedMedium* in_medium = media_.empty() ? nullptr : media_.medium(medium);
+  Pcg32 medium_rng(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind));
+  const auto medium_transmittance = [&](double length) {
+    return in_medium ? in_medium->transmittance(Ray{start, ray.direction}, length, medium_rng)
+                     : Color(1.0);
+  };
   if (!hit) {
-    const Color background = shader_->background(ray.direction);
+    // Escaping through a medium: its transmittance to infinity (0 in an unbounded fog).
+    const Color background = shader_->background(ray.direction) * medium_transmittance(kInfinity);
     if (node) node->local = node->radiance = background;
     if (automaton)  // the environment is a light: E S* L
       node_labels(*lpe, weight).light(background);
@@ -133,11 +148,14 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   const auto node_pattern = static_cast<uint32_t>(
       hash_combine(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind)));
   LocalTerms terms;
-  Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
-                           kind != RayTreeNode::Kind::kPrimary, automaton ? &terms : nullptr);
-  // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
-  const Color transmittance =
+  Color L =
+      shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
+                     kind != RayTreeNode::Kind::kPrimary, automaton ? &terms : nullptr, medium);
+  // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side; times
+  // the participating medium's transmittance along the segment.
+  Color transmittance =
       segment_transmittance(material, hit->front_face, glm::length(hit->p - start));
+  if (in_medium) transmittance *= medium_transmittance(glm::length(hit->p - start));
   // OpenGL fog on this segment (opengl_fog.h): the primary ray's distance from the eye, as `local`
   // and `gl` measure it; a reflected or refracted ray's own length. The whole radiance the
   // segment carries is blended, f L + (1 - f) C_f, so a reflection is fogged along both
@@ -207,9 +225,13 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
       node->children.push_back(std::make_unique<RayTreeNode>());
       child_node = node->children.back().get();
     }
+    // The medium beyond: a reflected ray stays on this side, a refracted one crosses a boundary
+    // into the other side's medium (media/scene_media.h).
+    const int child_medium =
+        media_.empty() ? kNoMedium : media_.interface_of(*hit).after(child.w, hit->n_geo, medium);
     L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), hit->p, child.kind, depth + 1,
                          child_weight, pattern, rays_traced, child_node,
-                         automaton ? &child_lpe : nullptr);
+                         automaton ? &child_lpe : nullptr, child_medium);
   }
   L *= transmittance;
   if (fog_) L = fog * L + (1.0 - fog) * fog_->color;
@@ -229,7 +251,7 @@ Color WhittedIntegrator::radiance(const Ray& ray, const PixelSample& s, RayTreeN
   const LpeCursor eye = automaton ? LpeCursor{LpeTracker::at_eye(*automaton), s.lpe} : LpeCursor{};
   return trace(ray, ray.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0),
                sample_pattern(scene_->render.seed, scene_->camera.width, s), s.rays, root,
-               automaton ? &eye : nullptr);
+               automaton ? &eye : nullptr, media_.empty() ? kNoMedium : media_.camera_medium());
 }
 
 void WhittedIntegrator::render(Film& film, RenderControl& control) {

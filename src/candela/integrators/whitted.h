@@ -13,6 +13,12 @@
 // OpenGL fog (`fog`, model opengl; opengl_fog.h) fogs every segment of the tree by its length
 // (the primary one by the distance from the eye, as `local`): L = f [T (L_local + k_r L_r +
 // k_t L_t)] + (1 - f) C_f. Rays that miss keep the background unfogged, as `local`'s do.
+//
+// Participating media (`media`, `medium`, shape interior/exterior; media/scene_media.h): every
+// segment is attenuated by its medium's transmittance T_m (Beer-Lambert exp(-sigma_t d) in a
+// homogeneous medium, ratio tracking in a grid; pbrt 4e section 11.2), a ray that escapes by
+// T_m over an infinite distance, and each light's direct term by the shadow ray's transmittance.
+// No in-scattering: light scattered into a ray is not computed (docs/INTEGRATORS.md).
 #pragma once
 
 #include <memory>
@@ -63,9 +69,10 @@ class WhittedIntegrator : public Integrator {
   // surface by an epsilon, and Beer-Lambert attenuation uses the true segment length. With
   // `lpe` (and expressions prepared), the terms of the subtree are also added, weighted, to the
   // outputs of the expressions they match.
+  // `medium`: the participating medium the ray travels in (kNoMedium: none).
   Color trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
               const Color& weight, uint32_t pattern, uint64_t* rays_traced, RayTreeNode* node,
-              const LpeCursor* lpe = nullptr) const;
+              const LpeCursor* lpe = nullptr, int medium = kNoMedium) const;
 
  private:
   PixelDriverOptions driver_options() const;
@@ -83,6 +90,7 @@ class WhittedIntegrator : public Integrator {
   int spp_ = 1;
   RenderExpressions lpe_;
   std::optional<Fog> fog_;  // the scene's fog with model opengl, else none
+  SceneMedia media_;        // participating media (media/scene_media.h); empty() without
 };
 
 }  // namespace candela

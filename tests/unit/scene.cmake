@@ -3,11 +3,13 @@ candela_add_test(scene_test
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_materials_lights_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_shapes_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_fog_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_reader_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/triangulate_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/transform_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/density_grid_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vdb_file_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_json_media_test.cpp
 )
 # vdb_file_test.cpp writes its VDB files with OpenVDB itself.
 target_link_libraries(scene_test PRIVATE OpenVDB::openvdb)

@@ -5,9 +5,11 @@
 #include <array>
 #include <cmath>
 
+#include "candela/core/log.h"
 #include "candela/core/overloaded.h"
 #include "candela/core/rng.h"
 #include "candela/integrators/local.h"
+#include "candela/integrators/opengl_fog.h"
 #include "candela/materials/bsdf.h"
 #include "candela/materials/dielectric.h"
 #include "candela/materials/fresnel.h"
@@ -65,6 +67,12 @@ SpecularSplit specular_split(const Material& material, const Scene& scene, const
                    // scattering); it cancels for a ray that enters and leaves the same medium.
                    s.k_t = (1.0 - s.fresnel) * at_uv(m.tint) *
                            (radiance_scaling ? 1.0 / (d.eta * d.eta) : 1.0);
+                 },
+                 // An index-matched media boundary: straight through with weight 1.
+                 [&](const InterfaceMaterial&) {
+                   s.fresnel = 0.0;
+                   s.refracted = -wo;
+                   s.k_t = Color(1.0);
                  }},
       material.model);
   return s;
@@ -82,6 +90,21 @@ void WhittedIntegrator::prepare(const Scene& scene) {
   min_weight_ = setting_number(scene, "whitted", "min_weight");
   spp_ = scene.render.spp.value_or(1);
   lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
+  fog_.reset();
+  if (settings.model == LocalSettings::Model::kOpenGL)
+    fog_ = scene.fog;
+  else
+    note_fog_ignored(scene, "whitted (model brdf)");
+  media_ = SceneMedia();
+  if (!scene.media.empty()) {
+    media_.prepare(scene, *accel_);
+    if (!media_.empty()) {
+      shader_->set_media(&media_);
+      log_info(
+          "whitted: participating media attenuate every ray and shadow ray by their "
+          "transmittance; no in-scattering (light scattered towards the eye is not computed)");
+    }
+  }
 }
 
 LpeTracker WhittedIntegrator::node_labels(const LpeCursor& cursor, const Color& weight) const {
@@ -92,7 +115,7 @@ LpeTracker WhittedIntegrator::node_labels(const LpeCursor& cursor, const Color& 
 
 Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::Kind kind, int depth,
                                const Color& weight, uint32_t pattern, uint64_t* rays_traced,
-                               RayTreeNode* node, const LpeCursor* lpe) const {
+                               RayTreeNode* node, const LpeCursor* lpe, int medium) const {
   using lpe::Event;
   const lpe::Automaton* automaton = lpe ? lpe_.automaton.get() : nullptr;
   ++*rays_traced;
@@ -104,8 +127,17 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->direction = ray.direction;
     node->weight = weight;
   }
+  // The participating medium along this segment (Beer-Lambert or ratio tracking), from the
+  // surface point or eye `start`; null without media.
+  const PreparedMedium* in_medium = media_.empty() ? nullptr : media_.medium(medium);
+  Pcg32 medium_rng(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind));
+  const auto medium_transmittance = [&](double length) {
+    return in_medium ? in_medium->transmittance(Ray{start, ray.direction}, length, medium_rng)
+                     : Color(1.0);
+  };
   if (!hit) {
-    const Color background = shader_->background(ray.direction);
+    // Escaping through a medium: its transmittance to infinity (0 in an unbounded fog).
+    const Color background = shader_->background(ray.direction) * medium_transmittance(kInfinity);
     if (node) node->local = node->radiance = background;
     if (automaton)  // the environment is a light: E S* L
       node_labels(*lpe, weight).light(background);
@@ -116,14 +148,27 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
   const auto node_pattern = static_cast<uint32_t>(
       hash_combine(pattern, static_cast<uint64_t>(depth) * 4 + static_cast<uint64_t>(kind)));
   LocalTerms terms;
-  Color L = shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
-                           kind != RayTreeNode::Kind::kPrimary, automaton ? &terms : nullptr);
-  // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side.
-  const Color transmittance =
+  Color L =
+      shader_->shade(ray, *hit, node_pattern, rays_traced, node ? &node->shadows : nullptr,
+                     kind != RayTreeNode::Kind::kPrimary, automaton ? &terms : nullptr, medium);
+  // Beer-Lambert inside a dielectric: the ray travelled inside if it met the back side; times
+  // the participating medium's transmittance along the segment.
+  Color transmittance =
       segment_transmittance(material, hit->front_face, glm::length(hit->p - start));
+  if (in_medium) transmittance *= medium_transmittance(glm::length(hit->p - start));
+  // OpenGL fog on this segment (opengl_fog.h): the primary ray's distance from the eye, as `local`
+  // and `gl` measure it; a reflected or refracted ray's own length. The whole radiance the
+  // segment carries is blended, f L + (1 - f) C_f, so a reflection is fogged along both
+  // segments (for exp fog exactly exp(-density (d_0 + d_1)), Beer-Lambert along the path).
+  const double fog = fog_ ? fog_factor(*fog_, kind == RayTreeNode::Kind::kPrimary
+                                                  ? fog_distance(scene_->camera, hit->p)
+                                                  : glm::length(hit->p - start))
+                          : 1.0;
   if (automaton) {
-    // This node's terms, weighted as trace()'s caller weights them: weight * transmittance.
-    LpeTracker labels = node_labels(*lpe, weight * transmittance);
+    // This node's terms, weighted as trace()'s caller weights them: weight * transmittance, and
+    // the fog factor; the fog colour is light seen along this ray, as the background is.
+    if (fog_) node_labels(*lpe, weight).light((1.0 - fog) * fog_->color);
+    LpeTracker labels = node_labels(*lpe, weight * transmittance * fog);
     labels.light(terms.emission);
     labels.light_through(BsdfLobes{terms.diffuse, terms.glossy}, Color(1.0));
   }
@@ -143,6 +188,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
     node->front_face = hit->front_face;
     node->local = L;
     node->transmittance = transmittance;
+    node->fog = fog_ ? fog : -1.0;
     node->fresnel = split.fresnel;
     node->total_internal_reflection = split.total_internal_reflection;
     node->k_r = split.k_r;
@@ -161,7 +207,7 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
       if (node) node->pruned = "max_depth";
       continue;
     }
-    const Color child_weight = weight * transmittance * child.k;
+    const Color child_weight = weight * transmittance * fog * child.k;
     if (max_component(child_weight) < min_weight_) {  // exercise 6.2: the contribution cut-off
       if (node) node->pruned = "min_weight";
       continue;
@@ -179,11 +225,16 @@ Color WhittedIntegrator::trace(const Ray& ray, const Vec3& start, RayTreeNode::K
       node->children.push_back(std::make_unique<RayTreeNode>());
       child_node = node->children.back().get();
     }
+    // The medium beyond: a reflected ray stays on this side, a refracted one crosses a boundary
+    // into the other side's medium (media/scene_media.h).
+    const int child_medium =
+        media_.empty() ? kNoMedium : media_.interface_of(*hit).after(child.w, hit->n_geo, medium);
     L += child.k * trace(spawn_ray(hit->p, n_geo, child.w), hit->p, child.kind, depth + 1,
                          child_weight, pattern, rays_traced, child_node,
-                         automaton ? &child_lpe : nullptr);
+                         automaton ? &child_lpe : nullptr, child_medium);
   }
   L *= transmittance;
+  if (fog_) L = fog * L + (1.0 - fog) * fog_->color;
   if (node) node->radiance = L;
   return L;
 }
@@ -200,7 +251,7 @@ Color WhittedIntegrator::radiance(const Ray& ray, const PixelSample& s, RayTreeN
   const LpeCursor eye = automaton ? LpeCursor{LpeTracker::at_eye(*automaton), s.lpe} : LpeCursor{};
   return trace(ray, ray.origin, RayTreeNode::Kind::kPrimary, 0, Color(1.0),
                sample_pattern(scene_->render.seed, scene_->camera.width, s), s.rays, root,
-               automaton ? &eye : nullptr);
+               automaton ? &eye : nullptr, media_.empty() ? kNoMedium : media_.camera_medium());
 }
 
 void WhittedIntegrator::render(Film& film, RenderControl& control) {

@@ -47,14 +47,15 @@ const RoundTrip kRoundTrips[] = {
     {"L [ D S ] E", "L [DS] E"},
     {"L [^S] E", "L [^S] E"},
     {"L [^D]* D E", "L [^D]* D E"},
-    {"L [LEDS] E", "L . E"},         // the whole alphabet of an expression without G
-    {"L [LEDGS] E", "L . E"},        // G and S alike in every atom: the same language without G
-    {"L [DGS] E", "L [DS] E"},       // likewise
-    {"L [LED] E", "L [^S] E"},       // without G: the complement in L E D S
-    {"L [LED] G E", "L [^GS] G E"},  // with G: the complement in L E D G S
-    {"[LEDGS] S", "[LEDGS] S"},      // "." would lose the G and let S match glossy events
-    {"[LEDG] S", "[LEDG] S"},        // "[^S]" likewise
-    {"[^LEGS] S", "[^LEGS] S"},      // a D written with G, which keeps S from matching G
+    {"L [LEDSV] E", "L . E"},         // the whole alphabet of an expression without G
+    {"L [LEDGSV] E", "L . E"},        // G and S alike in every atom: the same language without G
+    {"L [LEDS] E", "L [^V] E"},       // all but volume scattering
+    {"L [DGS] E", "L [DS] E"},        // likewise
+    {"L [LEDV] E", "L [^S] E"},       // without G: the complement in L E D S V
+    {"L [LEDV] G E", "L [^GS] G E"},  // with G: the complement in L E D G S V
+    {"[LEDGS] S", "[LEDGS] S"},       // "." would lose the G and let S match glossy events
+    {"[LEDG] S", "[LEDG] S"},         // "[^S]" likewise
+    {"[^LEGS] S", "[^LEGS] S"},       // a D written with G, which keeps S from matching G
     {"L S+ D (S|D)* E", "L S+ D (S|D)* E"},  // docs/LPE.md
     {"L D D+ E", "L D D+ E"},
     {"L [^S]* E", "L [^S]* E"},
@@ -127,37 +128,37 @@ struct BadInput {
 };
 
 const BadInput kBadInputs[] = {
-    {"", 1, "empty expression: expected one of L E D G S . ( ["},
-    {"   ", 4, "empty expression: expected one of L E D G S . ( ["},
-    {"L D? Sx E", 7, "expected one of L E D G S . ( [ but found 'x'"},
+    {"", 1, "empty expression: expected one of L E D G S V . ( ["},
+    {"   ", 4, "empty expression: expected one of L E D G S V . ( ["},
+    {"L D? Sx E", 7, "expected one of L E D G S V . ( [ but found 'x'"},
     {"L d E", 3,
-     "expected one of L E D G S . ( [ but found 'd' (event letters are uppercase: did you mean "
+     "expected one of L E D G S V . ( [ but found 'd' (event letters are uppercase: did you mean "
      "'D'?)"},
     {"L (D E", 7, "missing ')' to close the '(' at column 3"},
     {"L D) E", 4, "unbalanced ')': no '(' before it"},
     {")", 1, "unbalanced ')': no '(' before it"},
-    {"L () E", 4, "empty group: expected one of L E D G S . ( [ before ')'"},
-    {"L (D|) E", 6, "expected one of L E D G S . ( [ but found ')'"},
-    {"* L", 1, "'*' has nothing to repeat: expected one of L E D G S . ( [ before it"},
-    {"L (+D) E", 4, "'+' has nothing to repeat: expected one of L E D G S . ( [ before it"},
-    {"L | ? E", 5, "'?' has nothing to repeat: expected one of L E D G S . ( [ before it"},
-    {"L | | E", 5, "expected one of L E D G S . ( [ before '|' (an alternative is empty)"},
-    {"| L", 1, "expected one of L E D G S . ( [ before '|' (an alternative is empty)"},
-    {"L |", 4, "expected one of L E D G S . ( [ but found the end"},
-    {"L [] E", 4, "empty class: expected one of L E D G S before ']'"},
-    {"L [^] E", 5, "empty class: expected one of L E D G S before ']'"},
-    {"L [DX] E", 5, "expected one of L E D G S ] but found 'X'"},
-    {"L [D.] E", 5, "expected one of L E D G S ] but found '.'"},
+    {"L () E", 4, "empty group: expected one of L E D G S V . ( [ before ')'"},
+    {"L (D|) E", 6, "expected one of L E D G S V . ( [ but found ')'"},
+    {"* L", 1, "'*' has nothing to repeat: expected one of L E D G S V . ( [ before it"},
+    {"L (+D) E", 4, "'+' has nothing to repeat: expected one of L E D G S V . ( [ before it"},
+    {"L | ? E", 5, "'?' has nothing to repeat: expected one of L E D G S V . ( [ before it"},
+    {"L | | E", 5, "expected one of L E D G S V . ( [ before '|' (an alternative is empty)"},
+    {"| L", 1, "expected one of L E D G S V . ( [ before '|' (an alternative is empty)"},
+    {"L |", 4, "expected one of L E D G S V . ( [ but found the end"},
+    {"L [] E", 4, "empty class: expected one of L E D G S V before ']'"},
+    {"L [^] E", 5, "empty class: expected one of L E D G S V before ']'"},
+    {"L [DX] E", 5, "expected one of L E D G S V ] but found 'X'"},
+    {"L [D.] E", 5, "expected one of L E D G S V ] but found '.'"},
     {"L [s] E", 4,
-     "expected one of L E D G S ] but found 's' (event letters are uppercase: did you mean "
+     "expected one of L E D G S V ] but found 's' (event letters are uppercase: did you mean "
      "'S'?)"},
     {"L [D E", 7, "missing ']' to close the '[' at column 3"},
-    {"L ] E", 3, "expected one of L E D G S . ( [ but found ']'"},
-    {"L [^LEDGS] E", 3, "class matches no event"},
-    {"L [^LEDS] E", 3,
+    {"L ] E", 3, "expected one of L E D G S V . ( [ but found ']'"},
+    {"L [^LEDGSV] E", 3, "class matches no event"},
+    {"L [^LEDSV] E", 3,
      "class matches no event (the expression names no G, so a glossy event counts as S)"},
-    {"L D E \xC3\xA9", 7, "expected one of L E D G S . ( [ but found '\xC3\xA9'"},  // é
-    {"L \xC3\xA9", 3, "expected one of L E D G S . ( [ but found '\xC3\xA9'"},
+    {"L D E \xC3\xA9", 7, "expected one of L E D G S V . ( [ but found '\xC3\xA9'"},  // é
+    {"L \xC3\xA9", 3, "expected one of L E D G S V . ( [ but found '\xC3\xA9'"},
 };
 
 TEST(LpeParser, ErrorsNameTheColumn) {
@@ -178,7 +179,7 @@ TEST(LpeParser, ErrorMessageHasTheExpressionAndACaret) {
     FAIL() << "parsed";
   } catch (const InputError& e) {  // an LpeError is an InputError: the CLI reports it
     EXPECT_STREQ(e.what(),
-                 "light path expression 'L D? Sx E': column 7: expected one of L E D G S . ( [ "
+                 "light path expression 'L D? Sx E': column 7: expected one of L E D G S V . ( [ "
                  "but found 'x'\n"
                  "  L D? Sx E\n"
                  "        ^");
@@ -186,7 +187,7 @@ TEST(LpeParser, ErrorMessageHasTheExpressionAndACaret) {
 }
 
 TEST(LpeParser, GlossyClassIsValidWhenTheExpressionNamesG) {
-  const Expression e = Expression::parse("L [^LEDS] G E");  // [^LEDS] is G here
+  const Expression e = Expression::parse("L [^LEDSV] G E");  // [^LEDSV] is G here
   EXPECT_EQ(e.to_string(), "L G G E");
 }
 

@@ -44,6 +44,13 @@ void PathIntegrator::prepare(const Scene& scene) {
               : strategy == "bsdf" ? Strategy::kBsdf
                                    : Strategy::kMis;
   aovs_ = setting_bool(scene, "path", "aovs");
+  media_.prepare(scene, *mc_.accel);
+  media_bounds_ = mc_.accel->bounds();
+  if (!media_bounds_.empty()) {
+    const Vec3 margin = 1e-3 * (media_bounds_.hi - media_bounds_.lo) + Vec3(1e-3);
+    media_bounds_.lo -= margin;
+    media_bounds_.hi += margin;
+  }
   // Light path expressions: one automaton for every --lpe layer, then --paths (the last bit).
   expressions_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
   automaton_ = expressions_.automaton.get();
@@ -64,6 +71,7 @@ void PathIntegrator::prepare(const Scene& scene) {
 
 Color PathIntegrator::radiance(const Ray& camera_ray, Pcg32& rng, uint64_t* rays, AovSample* aov,
                                Color* lpe_out) const {
+  if (!media_.empty()) return radiance_volumetric(camera_ray, rng, rays, aov, lpe_out);
   const Scene& scene = *scene_;
   std::optional<LpeTracker> labels;
   if (automaton_ && lpe_out) {

@@ -21,6 +21,7 @@
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/lpe/render_expressions.h"
+#include "candela/media/scene_media.h"
 
 namespace candela {
 
@@ -46,8 +47,15 @@ class PathIntegrator : public Integrator {
   uint64_t invalid_samples() const { return invalid_samples_; }
 
  private:
+  // radiance() in a scene with participating media (path_volume.cpp); radiance() itself is
+  // the medium-free loop, which scenes without media take unchanged.
+  Color radiance_volumetric(const Ray& ray, Pcg32& rng, uint64_t* rays, AovSample* aov,
+                            Color* lpe_out) const;
+
   const Scene* scene_ = nullptr;
-  MonteCarloScene mc_;  // accel, camera, lights, max_depth
+  MonteCarloScene mc_;    // accel, camera, lights, max_depth
+  SceneMedia media_;      // empty without media
+  Bounds3 media_bounds_;  // the scene's bounds, a little enlarged: media end there
   int rr_depth_ = 3;
   Strategy strategy_ = Strategy::kMis;
   bool aovs_ = true;

@@ -7,6 +7,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/ray_tree.cpp
   ${CMAKE_CURRENT_LIST_DIR}/whitted.cpp
   ${CMAKE_CURRENT_LIST_DIR}/path.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/path_volume.cpp
   ${CMAKE_CURRENT_LIST_DIR}/radiosity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/monte_carlo_setup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/photon.cpp

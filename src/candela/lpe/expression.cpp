@@ -151,6 +151,8 @@ char event_letter(Event e) {
       return 'G';
     case Event::kSpecular:
       return 'S';
+    case Event::kVolume:
+      return 'V';
   }
   return '?';
 }

@@ -26,9 +26,17 @@ namespace candela::lpe {
 
 // The alphabet. kGlossy is a non-delta, non-diffuse lobe, kSpecular a delta lobe (mirror, smooth
 // glass). An expression that never names G treats a glossy event as S (the seed's two-way split
-// of reflection into diffuse and specular).
-enum class Event : uint8_t { kLight = 0, kEye = 1, kDiffuse = 2, kGlossy = 3, kSpecular = 4 };
-inline constexpr int kEventCount = 5;
+// of reflection into diffuse and specular). kVolume is a scattering event in a participating
+// medium (docs/LPE.md, `V`); index-matched `interface` surfaces are no event.
+enum class Event : uint8_t {
+  kLight = 0,
+  kEye = 1,
+  kDiffuse = 2,
+  kGlossy = 3,
+  kSpecular = 4,
+  kVolume = 5
+};
+inline constexpr int kEventCount = 6;
 
 // A set of events as a bit mask: bit static_cast<int>(e) stands for e.
 using EventMask = uint8_t;
@@ -37,7 +45,7 @@ inline constexpr EventMask event_bit(Event e) {
   return static_cast<EventMask>(1u << static_cast<int>(e));
 }
 
-char event_letter(Event e);  // 'L', 'E', 'D', 'G', 'S'
+char event_letter(Event e);  // 'L', 'E', 'D', 'G', 'S', 'V'
 // The event of an uppercase letter; false for anything else (lowercase included).
 bool event_from_letter(char letter, Event* event);
 

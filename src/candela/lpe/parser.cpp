@@ -3,7 +3,8 @@
 //   alternation := concat ('|' concat)*
 //   concat      := repeat repeat*
 //   repeat      := atom ('*' | '+' | '?')*
-//   atom        := 'L' | 'E' | 'D' | 'G' | 'S' | '.' | '[' '^'? letter+ ']' | '(' alternation ')'
+//   atom        := 'L' | 'E' | 'D' | 'G' | 'S' | 'V' | '.' | '[' '^'? letter+ ']' | '(' alternation
+//   ')'
 //
 // Whitespace is ignored everywhere. Every error names the 1-based column of the character at
 // fault, or the column just past the end.
@@ -21,7 +22,7 @@ namespace candela::lpe {
 
 namespace {
 
-constexpr std::string_view kAtomStart = "L E D G S . ( [";
+constexpr std::string_view kAtomStart = "L E D G S V . ( [";
 constexpr int kMaxNesting =
     200;  // parentheses; keeps the recursion (here and in the compiler) shallow
 
@@ -174,12 +175,12 @@ class Parser {
         fail(pos_, fmt::format("missing ']' to close the '[' at column {}", column(open)));
       if (peek() == ']') break;
       Event e;
-      if (!event_from_letter(peek(), &e)) fail(pos_, unexpected("L E D G S ]", pos_));
+      if (!event_from_letter(peek(), &e)) fail(pos_, unexpected("L E D G S V ]", pos_));
       if (e == Event::kGlossy) uses_glossy_ = true;
       listed |= event_bit(e);
       ++pos_;
     }
-    if (listed == 0) fail(pos_, "empty class: expected one of L E D G S before ']'");
+    if (listed == 0) fail(pos_, "empty class: expected one of L E D G S V before ']'");
     ++pos_;
     const EventMask events = negated ? static_cast<EventMask>(kAllEvents & ~listed) : listed;
     if (events == 0) fail(open, "class matches no event");

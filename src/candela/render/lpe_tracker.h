@@ -70,6 +70,19 @@ class LpeTracker {
                      out_);
       });
   }
+  // Light reached through a scattering event in a medium (V, next-event estimation from a
+  // medium vertex), times `factor`.
+  void light_through_volume(const Color& factor) {
+    for (const Part& p : parts_)
+      add_accepted(a_, a_.step(a_.step(p.state, lpe::Event::kVolume), lpe::Event::kLight),
+                   p.beta * factor, out_);
+  }
+  // A scattering event in a medium (V) of path weight `weight` (phase function / pdf).
+  void volume(const Color& weight) {
+    next_.clear();
+    for (const Part& p : parts_) push(a_.step(p.state, lpe::Event::kVolume), p.beta * weight);
+    parts_.swap(next_);
+  }
   // A delta bounce of weight f |cos| / pdf.
   void specular(const Color& weight) {
     next_.clear();

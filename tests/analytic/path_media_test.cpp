@@ -182,6 +182,37 @@ TEST(PathMedia, FurnaceWithScatteringMedium) {
   }
 }
 
+// Disjoint expressions split by the last event before the eye (none, V, a surface) sum to the
+// image in every sample.
+TEST(PathMedia, DisjointExpressionsWithVolumeSumToTheImage) {
+  const std::string json = fmt::format(
+      R"({{"camera": {{"position": [0, 0, 0.5], "look_at": [0, 0, 0]}},
+          "render": {{"max_depth": 12}},
+          "media": {{"fog": {{"type": "homogeneous", "sigma_a": 0.2, "sigma_s": [0.5, 1, 1.5], "g": 0.3}}}},
+          "medium": "fog",
+          "materials": {{"wall": {{"type": "diffuse", "albedo": 0.6, "emission": 0.3}}}},
+          "lights": [{{"type": "point", "position": [0.2, 0.5, -0.3], "intensity": 1}}],
+          "shapes": [{}]}})",
+      closed_box_quads("wall"));
+  Scene scene = load_scene_from_string(json, "test.json");
+  scene.render.lpe_layers = {
+      {"direct", "L E"}, {"volume", "L .* V E"}, {"surface", "L .* [DGS] E"}};
+  PathIntegrator path;
+  path.prepare(scene);
+  double volume = 0.0;
+  for (int i = 0; i < 2000; ++i) {
+    Pcg32 rng(static_cast<uint64_t>(i), 3);
+    uint64_t rays = 0;
+    Color out[3] = {Color(0.0), Color(0.0), Color(0.0)};
+    const Vec3 d = glm::normalize(Vec3(std::sin(i * 0.1), std::cos(i * 0.37), -0.5));
+    const Color L = path.radiance(Ray{Vec3(0, 0, 0.5), d}, rng, &rays, nullptr, out);
+    const Color sum = out[0] + out[1] + out[2];
+    for (int c = 0; c < 3; ++c) ASSERT_NEAR(sum[c], L[c], 1e-9 * (1.0 + L[c])) << i;
+    volume += out[1].x;
+  }
+  EXPECT_GT(volume, 0.0);
+}
+
 const char* kRoom = R"({
   "camera": {"position": [0, 0, 3], "look_at": [0, 0, 0], "resolution": [16, 16]},
   "render": {"spp": 4, "max_depth": 6},

@@ -5,7 +5,9 @@
 // direction; both estimates of emitted radiance are combined by multiple importance sampling
 // with the power heuristic (Veach & Guibas 1995); delta lights are reached by light sampling
 // only and delta BSDFs by BSDF sampling only. Russian roulette after `rr_depth` bounces (pbrt 4e
-// section 13.3 / 14.1.3). Light paths L (D|G|S)* E.
+// section 13.3 / 14.1.3). Light paths L (D|G|S)* E. In a scene with participating media the
+// loop is volumetric (path_volume.cpp: free flights, medium vertices V, ratio-tracked shadow
+// rays; docs/INTEGRATORS.md, "path: media"); without media it is exactly the loop above.
 //
 // Settings (render.path): rr_depth, strategy (mis | light | bsdf), aovs; render.max_depth
 // (default 16, -1 = unbounded) is the number of bounces: 0 = emission seen directly, 1 = direct

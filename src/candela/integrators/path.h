@@ -5,7 +5,9 @@
 // direction; both estimates of emitted radiance are combined by multiple importance sampling
 // with the power heuristic (Veach & Guibas 1995); delta lights are reached by light sampling
 // only and delta BSDFs by BSDF sampling only. Russian roulette after `rr_depth` bounces (pbrt 4e
-// section 13.3 / 14.1.3). Light paths L (D|G|S)* E.
+// section 13.3 / 14.1.3). Light paths L (D|G|S)* E. In a scene with participating media the
+// loop is volumetric (path_volume.cpp: free flights, medium vertices V, ratio-tracked shadow
+// rays; docs/INTEGRATORS.md, "path: media"); without media it is exactly the loop above.
 //
 // Settings (render.path): rr_depth, strategy (mis | light | bsdf), aovs; render.max_depth
 // (default 16, -1 = unbounded) is the number of bounces: 0 = emission seen directly, 1 = direct
@@ -21,6 +23,7 @@
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/lpe/render_expressions.h"
+#include "candela/media/scene_media.h"
 
 namespace candela {
 
@@ -46,8 +49,15 @@ class PathIntegrator : public Integrator {
   uint64_t invalid_samples() const { return invalid_samples_; }
 
  private:
+  // radiance() in a scene with participating media (path_volume.cpp); radiance() itself is
+  // the medium-free loop, which scenes without media take unchanged.
+  Color radiance_volumetric(const Ray& ray, Pcg32& rng, uint64_t* rays, AovSample* aov,
+                            Color* lpe_out) const;
+
   const Scene* scene_ = nullptr;
-  MonteCarloScene mc_;  // accel, camera, lights, max_depth
+  MonteCarloScene mc_;    // accel, camera, lights, max_depth
+  SceneMedia media_;      // empty without media
+  Bounds3 media_bounds_;  // the scene's bounds, a little enlarged: media end there
   int rr_depth_ = 3;
   Strategy strategy_ = Strategy::kMis;
   bool aovs_ = true;

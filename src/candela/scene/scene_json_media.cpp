@@ -8,7 +8,9 @@
 #include <map>
 #include <tuple>
 
+#include "candela/core/error.h"
 #include "candela/scene/scene_json_parts.h"
+#include "candela/scene/vdb_file.h"
 
 namespace candela::scene_json {
 
@@ -78,8 +80,11 @@ void read_grid(const Node& node, Medium& m) {
     const Node file = node.child("file");
     m.file = resolve_path(node.context(), file.nonempty_string());
     if (const auto grid = node.optional("grid")) m.grid_name = grid->nonempty_string();
-    // The OpenVDB reader (scene/vdb_file.h) is merged from branch media-grid.
-    file.fail("reading OpenVDB files is not available in this build");
+    try {
+      m.density = read_vdb_density(m.file, m.grid_name);
+    } catch (const InputError& e) {
+      file.fail(e.what());
+    }
   }
   if (const auto t = node.optional("transform")) m.to_world = read_shape_transform(*t).matrix;
 }

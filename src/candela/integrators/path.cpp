@@ -46,12 +46,6 @@ void PathIntegrator::prepare(const Scene& scene) {
                                    : Strategy::kMis;
   aovs_ = setting_bool(scene, "path", "aovs");
   media_.prepare(scene, *mc_.accel);
-  media_bounds_ = mc_.accel->bounds();
-  if (!media_bounds_.empty()) {
-    const Vec3 margin = 1e-3 * (media_bounds_.hi - media_bounds_.lo) + Vec3(1e-3);
-    media_bounds_.lo -= margin;
-    media_bounds_.hi += margin;
-  }
   // Light path expressions: one automaton for every --lpe layer, then --paths (the last bit).
   expressions_ = compile_render_expressions(scene, lpe::Automaton::Direction::kEyeToLight);
   automaton_ = expressions_.automaton.get();

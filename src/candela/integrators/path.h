@@ -57,7 +57,6 @@ class PathIntegrator : public Integrator {
   const Scene* scene_ = nullptr;
   MonteCarloScene mc_;    // accel, camera, lights, max_depth
   SceneMedia media_;      // empty without media
-  Bounds3 media_bounds_;  // the scene's bounds, a little enlarged: media end there
   int rr_depth_ = 3;
   Strategy strategy_ = Strategy::kMis;
   bool aovs_ = true;

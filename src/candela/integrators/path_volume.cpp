@@ -27,24 +27,6 @@
 
 namespace candela {
 
-namespace {
-
-// Where a ray leaves the box b (0 if it misses it): media end at the scene's bounding box, so
-// that a ray escaping into an unbounded scattering medium cannot wander forever.
-double exit_distance(const Bounds3& b, const Ray& ray) {
-  double t0 = 0.0, t1 = kInfinity;
-  for (int i = 0; i < 3; ++i) {
-    const double inv = 1.0 / ray.direction[i];
-    double a = (b.lo[i] - ray.origin[i]) * inv, c = (b.hi[i] - ray.origin[i]) * inv;
-    if (a > c) std::swap(a, c);
-    if (!(a <= c)) continue;  // direction 0 and origin inside the slab: NaN, no constraint
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-  }
-  return t0 <= t1 ? t1 : 0.0;
-}
-
-}  // namespace
 
 Color PathIntegrator::radiance_volumetric(const Ray& camera_ray, Pcg32& rng, uint64_t* rays,
                                           AovSample* aov, Color* lpe_out) const {
@@ -103,7 +85,7 @@ Color PathIntegrator::radiance_volumetric(const Ray& camera_ray, Pcg32& rng, uin
       // Scattering stops a ray epsilon short of the surface, so that a medium vertex never lies
       // on the far side of it by rounding (the ray would leak out of a closed shape).
       const double t_max =
-          hit ? std::max(0.0, hit->t - ray_epsilon(hit->p)) : exit_distance(media_bounds_, ray);
+          hit ? std::max(0.0, hit->t - ray_epsilon(hit->p)) : media_.exit_distance(ray);
       const FreeFlight ff = m->sample_free_flight(ray, t_max, rng);
       beta *= ff.weight;
       if (labels) labels->scale(ff.weight);

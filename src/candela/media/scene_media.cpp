@@ -1,5 +1,7 @@
 #include "candela/media/scene_media.h"
 
+#include <algorithm>
+
 #include "candela/core/log.h"
 
 namespace candela {
@@ -55,6 +57,15 @@ void SceneMedia::prepare(const Scene& scene, const Accel& accel) {
       mi.inside_is_back = signed_volume(*mesh) >= 0.0;
   }
   if (!any_) return;
+  extent_ = accel.bounds();
+  for (const Light& l : scene.lights) {
+    if (const auto* pl = std::get_if<PointLight>(&l)) extent_.extend(pl->position);
+    if (const auto* sl = std::get_if<SpotLight>(&l)) extent_.extend(sl->position);
+  }
+  extent_.extend(scene.camera.position);
+  const Vec3 margin = Vec3(glm::length(extent_.hi - extent_.lo)) + Vec3(1e-3);
+  extent_.lo -= margin;
+  extent_.hi += margin;
   std::vector<int> state(scene.shapes.size(), 0);  // 0 unresolved, 1 resolving, 2 resolved
   for (std::size_t i = 0; i < scene.shapes.size(); ++i)
     if (interfaces_[i].transition) resolve_exterior(static_cast<int>(i), state);
@@ -62,6 +73,19 @@ void SceneMedia::prepare(const Scene& scene, const Accel& accel) {
   has_interface_surfaces_ = false;
   for (const Material& m : scene.materials)
     if (std::holds_alternative<InterfaceMaterial>(m.model)) has_interface_surfaces_ = true;
+}
+
+double SceneMedia::exit_distance(const Ray& ray) const {
+  double t0 = 0.0, t1 = kInfinity;
+  for (int i = 0; i < 3; ++i) {
+    const double inv = 1.0 / ray.direction[i];
+    double a = (extent_.lo[i] - ray.origin[i]) * inv, c = (extent_.hi[i] - ray.origin[i]) * inv;
+    if (a > c) std::swap(a, c);
+    if (!(a <= c)) continue;  // direction 0 and origin inside the slab: NaN, no constraint
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t1 : 0.0;
 }
 
 int SceneMedia::resolve_exterior(int shape, std::vector<int>& state) {

@@ -57,6 +57,17 @@ class SceneMedia {
   bool is_interface_material(const Hit& h) const {
     return std::holds_alternative<InterfaceMaterial>(scene_->materials[h.material].model);
   }
+  // Unbounded media (the top-level medium, a default exterior) are simulated inside the extent:
+  // the bounds of the shapes, the point and spot lights and the camera, enlarged by their
+  // diagonal on every side (docs/SCENE_FORMAT.md, "Media"). A free flight that leaves every
+  // surface behind ends where its ray leaves the extent; shadow rays are attenuated over their
+  // whole length. Without the cut, a path escaping into a non-absorbing unbounded medium would
+  // random-walk forever (a 3-D walk is transient); with it, the light lost is the light that
+  // scatters back from more than one scene diagonal outside the scene.
+  const Bounds3& extent() const { return extent_; }
+  // The distance along `ray` to where it leaves the extent (0 if it misses it).
+  double exit_distance(const Ray& ray) const;
+
   // The medium at point p (a ray cast from p, see above), ignoring shape `skip`.
   int medium_at(const Vec3& p, int skip = -1) const;
 
@@ -75,6 +86,7 @@ class SceneMedia {
   std::vector<PreparedMedium> media_;
   std::vector<MediumInterface> interfaces_;  // per Scene::shapes
   int camera_medium_ = kNoMedium;
+  Bounds3 extent_;
   bool any_ = false;
   bool has_interface_surfaces_ = false;
 };

@@ -5,9 +5,11 @@
 #include <chrono>
 #include <limits>
 
+#include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/monte_carlo_setup.h"
+#include "candela/photon/volume_photon_tracer.h"
 #include "candela/render/lpe_tracker.h"
 #include "candela/render/pixel_driver.h"
 
@@ -45,6 +47,11 @@ std::vector<SettingSpec> photon_settings_schema() {
       choice_setting("mode", "final_gather", {"final_gather", "direct_visualisation"},
                      "final_gather: direct + caustic map + final gathering; "
                      "direct_visualisation: the global map's estimate at the first hit"),
+      number_setting("volume_k", 50, 1, 100000,
+                     "volume photons per in-scattered radiance estimate (k nearest)", true),
+      number_setting("volume_max_radius", 0, 0, kInfinity,
+                     "largest volume gathering radius in scene units; 0: 5 % of the scene's "
+                     "bounding-sphere radius"),
   };
 }
 
@@ -72,6 +79,11 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
   mc_.prepare(scene);
   const double scene_radius = bounding_sphere_radius(mc_.accel->bounds());
+  media_.prepare(scene, *mc_.accel);
+  media_active_ = has_participating_media(scene, media_);
+  volume_estimate_.k = static_cast<int>(setting_number(scene, "photon", "volume_k"));
+  volume_estimate_.max_radius = setting_number(scene, "photon", "volume_max_radius");
+  if (volume_estimate_.max_radius == 0.0) volume_estimate_.max_radius = 0.05 * scene_radius;
 
   estimate_.k = static_cast<int>(setting_number(scene, "photon", "k"));
   estimate_.max_radius = setting_number(scene, "photon", "max_radius");
@@ -94,12 +106,17 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   o.seed = scene.render.seed;
   lpe_ = compile_render_expressions(scene, lpe::Automaton::Direction::kLightToEye);
   o.automaton = lpe_.automaton.get();
+  if (media_active_ && lpe_.automaton)
+    throw InputError(
+        "photon: light path expressions (--paths, --lpe) are not supported in scenes with "
+        "participating media yet (no V event in photon paths)");
   if (lpe_.automaton && irradiance_cache_) {
     irradiance_cache_ = false;
     log_info("photon: light path expressions: the irradiance cache is not used");
   }
   if (mc_.lights->empty()) log_warning("photon: the scene has no lights; the image will be black");
-  maps_ = build_photon_maps(PhotonContext{scene, *mc_.accel, *mc_.lights}, o);
+  maps_ = build_photon_maps(
+      PhotonContext{scene, *mc_.accel, *mc_.lights, media_active_ ? &media_ : nullptr}, o);
   const auto t0 = std::chrono::steady_clock::now();
   irradiance_ = IrradianceCache();
   if (irradiance_cache_ && !direct_visualisation_ && !maps_.global.empty())
@@ -107,10 +124,10 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   const double cache_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log_info(
-      "photon: {} global photons stored from {} emitted, {} caustic from {}; traced in {:.2f} s, "
-      "kd-trees built in {:.2f} s, irradiance at {} photons in {:.2f} s",
+      "photon: {} global photons stored from {} emitted, {} caustic from {}, {} volume; traced in "
+      "{:.2f} s, kd-trees built in {:.2f} s, irradiance at {} photons in {:.2f} s",
       maps_.global.size(), maps_.global_emitted, maps_.caustic.size(), maps_.caustic_emitted,
-      maps_.trace_s, maps_.build_s, irradiance_.size(), cache_s);
+      maps_.volume.size(), maps_.trace_s, maps_.build_s, irradiance_.size(), cache_s);
 }
 
 Color PhotonIntegrator::global_radiance(const SurfaceInteraction& si, double* radius) const {
@@ -254,6 +271,10 @@ Color PhotonIntegrator::gather(const VisiblePoint& v, Pcg32& rng, uint64_t* rays
 PhotonIntegrator::Parts PhotonIntegrator::radiance(const Ray& ray, Pcg32& rng, uint64_t* rays,
                                                    Color* lpe_out) const {
   Parts parts;
+  if (media_active_) {
+    parts.indirect = walk_media(ray, media_.camera_medium(), Color(1.0), true, rng, rays);
+    return parts;
+  }
   if (!lpe_.automaton) lpe_out = nullptr;
   EyeChain eye{lpe_.automaton.get(), 0};
   const EmissionCallback on_emission = [&](int bounces, const Color& le) {

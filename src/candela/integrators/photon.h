@@ -18,8 +18,14 @@
 // the eye side appends the rest (render/lpe_tracker.h). The irradiance cache, which merges
 // photons of different paths, is not used then.
 //
+// Media (docs/INTEGRATORS.md, photon, "Media"; integrators/photon_media.cpp): photons also scatter
+// in media and are stored there in a volume map; eye rays sample free flights, and a medium
+// vertex adds single scattering by next-event estimation and multiple scattering from the
+// volume map.
+//
 // Settings (render.photon): count, photons_per_pixel, caustic_count, k, max_radius, filter,
-// cone_k, gather_rays, irradiance_cache, irradiance_stride, short_ray, mode; render.max_depth
+// cone_k, gather_rays, irradiance_cache, irradiance_stride, short_ray, mode, volume_k,
+// volume_max_radius; render.max_depth
 // bounds photon and eye paths.
 #pragma once
 
@@ -31,10 +37,12 @@
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/lights/light_sampler.h"
 #include "candela/lpe/render_expressions.h"
+#include "candela/media/scene_media.h"
 #include "candela/photon/density_estimate.h"
 #include "candela/photon/eye_path.h"
 #include "candela/photon/irradiance_cache.h"
 #include "candela/photon/photon_tracer.h"
+#include "candela/photon/volume_estimate.h"
 
 namespace candela {
 
@@ -67,7 +75,23 @@ class PhotonIntegrator : public Integrator {
   Color gather_continue(const SurfaceInteraction& at, Ray ray, Color beta, Pcg32& rng,
                         uint64_t* rays) const;
 
+  // --- With participating media (photon_media.cpp).
+  // The radiance a ray in `medium` with throughput beta brings back: at a medium scattering
+  // event in_scattered, at the first non-specular surface the camera's estimate (camera) or the
+  // global map (a gather ray); emission is counted on camera rays only.
+  Color walk_media(Ray ray, int medium, Color beta, bool camera, Pcg32& rng, uint64_t* rays) const;
+  // L_s at a medium vertex: single scattering by next-event estimation, multiple scattering from
+  // the volume map.
+  Color in_scattered(const Vec3& x, const Vec3& wo, const MediumProperties& props, int medium,
+                     Pcg32& rng, uint64_t* rays) const;
+  // Direct + caustic + final gathering at a camera ray's first non-specular surface.
+  Color surface_in_media(const SurfaceInteraction& si, int medium, Pcg32& rng,
+                         uint64_t* rays) const;
+
   const Scene* scene_ = nullptr;
+  SceneMedia media_;
+  bool media_active_ = false;  // has_participating_media
+  VolumeEstimateOptions volume_estimate_;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
   PhotonMaps maps_;
   IrradianceCache irradiance_;  // Christensen's precomputed irradiance

@@ -10,6 +10,7 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/radiosity.cpp
   ${CMAKE_CURRENT_LIST_DIR}/monte_carlo_setup.cpp
   ${CMAKE_CURRENT_LIST_DIR}/photon.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/photon_media.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sppm.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sppm_variance.cpp
 )

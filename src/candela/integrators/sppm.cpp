@@ -9,6 +9,7 @@
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/photon/photon_tracer.h"
 #include "candela/photon/point_grid.h"
+#include "candela/photon/volume_photon_tracer.h"
 #include "candela/render/lpe_tracker.h"
 #include "candela/render/pixel_driver.h"
 
@@ -29,6 +30,16 @@ std::vector<SettingSpec> sppm_settings_schema() {
 void SppmIntegrator::prepare(const Scene& scene) {
   scene_ = &scene;
   mc_.prepare(scene);
+  {
+    // Media: sppm has no volumetric visible points (docs/INTEGRATORS.md, sppm, "Media").
+    SceneMedia media;
+    media.prepare(scene, *mc_.accel);
+    if (has_participating_media(scene, media))
+      throw InputError(
+          "sppm: the scene has participating media (a medium that is not vacuum, or an "
+          "`interface` surface), which sppm does not render: it has no volumetric visible "
+          "points; use `photon` (volume photon map) or `path`");
+  }
   photons_per_pass_ = static_cast<uint64_t>(setting_number(scene, "sppm", "photons"));
   alpha_ = setting_number(scene, "sppm", "alpha");
   initial_radius_ = setting_number(scene, "sppm", "radius");

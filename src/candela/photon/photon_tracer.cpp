@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "candela/core/parallel.h"
+#include "candela/photon/volume_photon_tracer.h"
 
 namespace candela {
 
@@ -13,12 +14,14 @@ constexpr uint64_t kChunk = 8192;  // photons per task
 // Traces `count` photons in chunks; store(event, out) records photons of one path into out and
 // says whether the path continues. The chunks are concatenated in order, so the map does not
 // depend on the schedule. Returns the number of photons emitted (all of them unless cancelled).
-template <class Store>
+// With media, store_volume(event, out) records volume photons into *volume likewise.
+template <class Store, class StoreVolume>
 uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uint64_t seed,
                       const lpe::Automaton* automaton, const std::atomic<bool>* cancel,
-                      std::vector<Photon>* photons, Store store) {
+                      std::vector<Photon>* photons, Store store, std::vector<Photon>* volume,
+                      StoreVolume store_volume) {
   const uint64_t chunks = (count + kChunk - 1) / kChunk;
-  std::vector<std::vector<Photon>> parts(chunks);
+  std::vector<std::vector<Photon>> parts(chunks), volume_parts(c.media ? chunks : 0);
   std::vector<uint64_t> emitted(chunks, 0);
   parallel_for(static_cast<int>(chunks), [&](int chunk) {
     if (cancel && cancel->load()) return;
@@ -27,8 +30,13 @@ uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uin
     std::vector<Photon>& out = parts[chunk];
     for (uint64_t i = begin; i < end; ++i) {
       Pcg32 rng(hash_combine(seed, i), seed);
-      trace_photon_path(
-          c, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); }, automaton);
+      if (c.media)
+        trace_photon_path_in_media(
+            c, *c.media, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); },
+            [&](const VolumePhotonEvent& e) { return store_volume(e, volume_parts[chunk]); });
+      else
+        trace_photon_path(
+            c, rng, max_depth, [&](const PhotonEvent& e) { return store(e, out); }, automaton);
     }
     emitted[chunk] = end - begin;
   });
@@ -39,6 +47,7 @@ uint64_t trace_chunks(const PhotonContext& c, uint64_t count, int max_depth, uin
   }
   photons->reserve(n);
   for (auto& part : parts) photons->insert(photons->end(), part.begin(), part.end());
+  for (auto& part : volume_parts) volume->insert(volume->end(), part.begin(), part.end());
   return total;
 }
 
@@ -79,27 +88,40 @@ PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
                              const std::atomic<bool>* cancel) {
   PhotonMaps maps;
   const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Photon> global, caustic;
-  maps.global_emitted =
-      trace_chunks(c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton,
-                   cancel, &global, [](const PhotonEvent& e, std::vector<Photon>& out) {
-                     if (!e.si.bsdf.is_delta_only()) out.push_back(make_photon(e));
-                     return true;
-                   });
+  std::vector<Photon> global, caustic, volume;
+  maps.global_emitted = trace_chunks(
+      c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton, cancel, &global,
+      [](const PhotonEvent& e, std::vector<Photon>& out) {
+        if (!e.si.bsdf.is_delta_only()) out.push_back(make_photon(e));
+        return true;
+      },
+      &volume,
+      [](const VolumePhotonEvent& e, std::vector<Photon>& out) {
+        if (e.depth > 0)
+          out.push_back(
+              Photon{glm::vec3(e.p), glm::vec3(e.wo), glm::vec3(0.0f), glm::vec3(e.power), 0});
+        return true;
+      });
   // Caustic photons end at the first non-specular surface (stored there if they came through
   // one or more specular bounces).
-  maps.caustic_emitted =
-      trace_chunks(c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), o.automaton,
-                   cancel, &caustic, [](const PhotonEvent& e, std::vector<Photon>& out) {
-                     if (e.si.bsdf.is_delta_only()) return true;
-                     if (e.caustic) out.push_back(make_photon(e));
-                     return false;
-                   });
+  maps.caustic_emitted = trace_chunks(
+      c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), o.automaton, cancel, &caustic,
+      [](const PhotonEvent& e, std::vector<Photon>& out) {
+        if (e.si.bsdf.is_delta_only()) return true;
+        if (e.caustic) out.push_back(make_photon(e));
+        return false;
+      },
+      &volume,
+      [](const VolumePhotonEvent&, std::vector<Photon>&) {
+        return false;  // a medium event ends L S+ D
+      });
   normalise(&global, maps.global_emitted);
   normalise(&caustic, maps.caustic_emitted);
+  normalise(&volume, maps.global_emitted);
   const auto t1 = std::chrono::steady_clock::now();
   maps.global = PhotonMap(std::move(global));
   maps.caustic = PhotonMap(std::move(caustic));
+  if (!volume.empty()) maps.volume = PhotonMap(std::move(volume));
   const auto t2 = std::chrono::steady_clock::now();
   maps.trace_s = std::chrono::duration<double>(t1 - t0).count();
   maps.build_s = std::chrono::duration<double>(t2 - t1).count();

@@ -22,10 +22,15 @@
 
 namespace candela {
 
+class SceneMedia;
+
 struct PhotonContext {
   const Scene& scene;
   const Accel& accel;
   const LightSampler& lights;
+  // Participating media (photon/volume_photon_tracer.h); null: none, and photons are traced by
+  // trace_photon_path exactly as without media.
+  const SceneMedia* media = nullptr;
 };
 
 // One surface event of a photon path, as a visitor sees it.
@@ -100,6 +105,10 @@ struct PhotonMapOptions {
 struct PhotonMaps {
   PhotonMap global;   // L (S|D)* D: every non-specular hit, each photon's power / global emitted
   PhotonMap caustic;  // L S+ D: the first non-specular hit after one or more specular bounces
+  // With media: the global photons' medium scattering events after at least one earlier event
+  // (L (S|D|V)+ V; the first event, single scattering, is left to next-event estimation), power
+  // / global emitted, n = 0.
+  PhotonMap volume;
   uint64_t global_emitted = 0, caustic_emitted = 0;
   double trace_s = 0.0, build_s = 0.0;
 };

@@ -1,0 +1,129 @@
+// Photon tracing through participating media (Jensen & Christensen 1998, "Efficient simulation
+// of light transport in scenes with participating media using photon maps", section 3; Jensen
+// 2001, chapter 10). A photon knows the medium it is in (SceneMedia: the medium at the light,
+// then MediumInterface::after at every boundary). On each segment it samples a free flight
+// (PreparedMedium::sample_free_flight: delta tracking with spectral MIS); at a real scattering
+// event visit_volume sees a volume photon (position, incoming direction, power after the
+// flight's weight), and the photon continues in a direction sampled from the Henyey-Greenstein
+// phase function, which is perfect importance sampling (weight p / pdf = 1). Russian roulette on
+// the event's weight w (Jensen 2001 section 10.2.2: survive with the albedo): the photon
+// survives with probability q = min(1, max channel of w) and its power becomes Phi w / q, so a
+// grey medium of albedo a keeps the photon's power and absorbs a fraction 1 - a of the photons.
+// Surfaces with the `interface` material are crossed without an event; dielectrics with an
+// interior change the medium on transmission. Surface events are as in trace_photon_path, with
+// depth counting every earlier event (surface or medium).
+//
+// Stored power at a scattering event: the flight's weight is sigma_s T / p(t) (medium.h), so the
+// stored power per unit volume is, in expectation, the flux scattered there per unit volume,
+// sigma_s(x) int L(x, w') dw' (Jensen & Christensen 1998 eq. 5); the in-scattered radiance
+// estimate divides by sigma_s (photon/volume_estimate.h).
+#pragma once
+
+#include <algorithm>
+#include <optional>
+
+#include "candela/media/phase.h"
+#include "candela/media/scene_media.h"
+#include "candela/photon/photon_tracer.h"
+
+namespace candela {
+
+// One medium scattering event of a photon path.
+struct VolumePhotonEvent {
+  Vec3 p;       // the event's position
+  Vec3 wo;      // unit, towards where the photon came from
+  Color power;  // flux (W) of the emitted sample's path scattered here
+  int depth;    // events before this one (0: straight from the light)
+};
+
+// Whether media change anything in `scene` (prepared `media`): a medium that is not vacuum, or a
+// surface with the `interface` material. Without, `photon` and `sppm` take their medium-free
+// code (bit-identical images for sigma_a = sigma_s = 0).
+inline bool has_participating_media(const Scene& scene, const SceneMedia& media) {
+  if (media.empty()) return false;
+  for (std::size_t i = 0; i < scene.media.size(); ++i)
+    if (!media.medium(static_cast<int>(i))->is_vacuum()) return true;
+  for (const Material& m : scene.materials)
+    if (std::holds_alternative<InterfaceMaterial>(m.model)) return true;
+  return false;
+}
+
+// The medium at the start of an emitted ray: the medium just in front of its origin.
+inline int medium_at_emission(const SceneMedia& media, const Ray& ray) {
+  const double scale =
+      1.0 + std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)});
+  return media.medium_at(ray.origin + ray.direction * (1e-6 * scale));
+}
+
+// As trace_photon_path, in a scene with media (no light path expressions: the automaton's state
+// stays that after L). visit_volume(event) says whether the photon goes on.
+template <class Visit, class VisitVolume>
+bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media, Pcg32& rng,
+                                int max_depth, Visit&& visit, VisitVolume&& visit_volume) {
+  const double u_pick = rng.next_float01();
+  const Vec2 u_pos = rng.next_2d();
+  const Vec2 u_dir = rng.next_2d();
+  const std::optional<EmissionSample> e = c.lights.sample_emission(u_pick, u_pos, u_dir);
+  if (!e) return false;
+  Ray ray = e->ray;
+  Color power = e->flux;
+  bool caustic = false;
+  int current = medium_at_emission(media, ray);
+  int depth = 0;              // events so far
+  int crossings = 0;          // interface surfaces crossed (a guard)
+  bool first_segment = true;  // no event yet: the emitted ray's straight line
+  double travelled = 0.0;     // along it, through interface surfaces (for photon_attenuation)
+  while (crossings < 10000) {
+    const std::optional<Hit> hit = c.accel.intersect(ray);
+    const PreparedMedium* m = media.medium(current);
+    if (m && !m->is_vacuum()) {
+      const FreeFlight f = m->sample_free_flight(ray, hit ? hit->t : kInfinity, rng);
+      power *= f.weight;
+      if (f.scattered) {
+        if (first_segment) power *= photon_attenuation(*e, travelled + f.t);
+        if (is_black(power)) break;
+        const Vec3 x = ray.origin + ray.direction * f.t;
+        if (!visit_volume(VolumePhotonEvent{x, -ray.direction, power, depth})) break;
+        if (depth >= max_depth) break;
+        const double survive = std::min(1.0, std::max({f.weight.r, f.weight.g, f.weight.b}));
+        if (!(survive > 0.0) || rng.next_float01() >= survive) break;
+        power /= survive;
+        const PhaseSample s = HGPhase{f.props.g}.sample(-ray.direction, rng.next_2d());
+        ray = Ray{x, s.wi, 0.0, kInfinity};
+        caustic = false;
+        first_segment = false;
+        ++depth;
+        continue;
+      }
+    }
+    if (!hit) break;
+    SurfaceInteraction si(c.scene, *hit, -ray.direction);
+    si.media = media.interface_of(*hit);
+    if (media.is_interface_material(*hit)) {  // an invisible boundary: no event
+      current = si.medium_after(ray.direction, current);
+      if (first_segment) travelled += glm::length(hit->p - ray.origin);
+      ray = si.spawn(ray.direction);
+      ++crossings;
+      continue;
+    }
+    if (first_segment) power *= photon_attenuation(*e, travelled + hit->t);
+    first_segment = false;
+    power *= si.transmittance(hit->t);
+    if (is_black(power) || si.bsdf.is_black()) break;
+    if (!visit(PhotonEvent{si, power, depth, caustic, 0})) break;
+    if (depth >= max_depth) break;
+    const std::optional<BsdfBounce> b = si.sample_bsdf(rng, TransportMode::kImportance);
+    if (!b) break;
+    const Color& weight = b->weight;
+    const double survive = std::min(1.0, std::max({weight.r, weight.g, weight.b}));
+    if (!(survive > 0.0) || rng.next_float01() >= survive) break;
+    power *= weight / survive;
+    caustic = b->sample.is_delta() && (depth == 0 || caustic);
+    current = si.medium_after(b->sample.wi, current);
+    ray = si.spawn(b->sample.wi);
+    ++depth;
+  }
+  return true;
+}
+
+}  // namespace candela

@@ -77,13 +77,15 @@ class PhotonIntegrator : public Integrator {
 
   // --- With participating media (photon_media.cpp).
   // The radiance a ray in `medium` with throughput beta brings back: at a medium scattering
-  // event in_scattered, at the first non-specular surface the camera's estimate (camera) or the
+  // event single + multiple scattering, at the first non-specular surface the camera's estimate (camera) or the
   // global map (a gather ray); emission is counted on camera rays only.
   Color walk_media(Ray ray, int medium, Color beta, bool camera, Pcg32& rng, uint64_t* rays) const;
-  // L_s at a medium vertex: single scattering by next-event estimation, multiple scattering from
-  // the volume map.
-  Color in_scattered(const Vec3& x, const Vec3& wo, const MediumProperties& props, int medium,
-                     Pcg32& rng, uint64_t* rays) const;
+  // L_s at a medium vertex: single scattering by next-event estimation (the light's direct
+  // in-scattered radiance), multiple scattering from the volume map (*radius: its radius).
+  Color single_scattering(const Vec3& x, const Vec3& wo, double g, int medium, Pcg32& rng,
+                          uint64_t* rays) const;
+  Color multiple_scattering(const Vec3& x, const Vec3& wo, const MediumProperties& props,
+                            double* radius) const;
   // Direct + caustic + final gathering at a camera ray's first non-specular surface.
   Color surface_in_media(const SurfaceInteraction& si, int medium, Pcg32& rng,
                          uint64_t* rays) const;

@@ -22,13 +22,21 @@
 #include "candela/integrators/photon.h"
 #include "candela/photon/volume_photon_tracer.h"
 
+#include <algorithm>
+
+#include "candela/core/sampling.h"
+
 namespace candela {
 
-Color PhotonIntegrator::in_scattered(const Vec3& x, const Vec3& wo, const MediumProperties& props,
-                                     int medium, Pcg32& rng, uint64_t* rays) const {
+Color PhotonIntegrator::single_scattering(const Vec3& x, const Vec3& wo, double g, int medium,
+                                          Pcg32& rng, uint64_t* rays) const {
+  // Two samples combined by the power heuristic (Veach 1997 section 9.2; pbrt 4e section 14.3.1,
+  // SampleLd and the phase-sampled emission): a light sample, and a phase-function sample that
+  // may reach an emitter. Light sampling alone has unbounded variance at vertices near an area
+  // light (its solid-angle pdf vanishes as the distance does); the phase sample bounds it.
   Color L(0.0);
   if (mc_.max_depth < 1) return L;
-  const HGPhase phase{props.g};
+  const HGPhase phase{g};
   const double u_pick = rng.next_float01();
   const Vec2 u_light = rng.next_2d();
   const std::optional<LightSample> ls = mc_.lights->sample(x, u_pick, u_light);
@@ -37,15 +45,54 @@ Color PhotonIntegrator::in_scattered(const Vec3& x, const Vec3& wo, const Medium
     if (p > 0.0) {
       const Color T = media_.shadow_transmittance(x, Vec3(0.0), ls->infinite ? ls->wi : ls->p_light,
                                                   ls->infinite, medium, rng, rays);
-      L += ls->li * T * (p / ls->pdf);
+      const double w = ls->delta ? 1.0 : power_heuristic(ls->pdf, p);
+      L += ls->li * T * (w * p / ls->pdf);
     }
   }
+  // The phase sample: followed through `interface` surfaces with the media's transmittance to
+  // the first other surface (an emitter counts) or to the environment.
+  const PhaseSample ps = phase.sample(wo, rng.next_2d());
+  Ray ray{x, ps.wi, 0.0, kInfinity};
+  Color T(1.0);
+  for (int guard = 0; guard < 1000; ++guard) {
+    const std::optional<Hit> h = mc_.accel->intersect(ray);
+    ++*rays;
+    if (const PreparedMedium* m = media_.medium(medium)) {
+      T *= m->transmittance(ray, h ? h->t : kInfinity, rng);
+      if (is_black(T)) break;
+    }
+    if (!h) {
+      if (mc_.lights->has_environment()) {
+        const double pdf = mc_.lights->pdf_environment(ps.wi);
+        L += T * mc_.lights->environment_radiance(ps.wi) * power_heuristic(ps.pdf, pdf);
+      }
+      break;
+    }
+    if (media_.is_interface_material(*h)) {
+      medium = media_.interface_of(*h).after(ray.direction, h->n_geo, medium);
+      ray = spawn_ray(h->p, h->n_geo, ray.direction);
+      continue;
+    }
+    if (mc_.lights->shape_light(h->shape) >= 0) {
+      const Color le = SurfaceInteraction(*scene_, *h, -ray.direction).emitted();
+      const double pdf = mc_.lights->pdf_shape(x, h->shape, h->p, h->n_geo);
+      if (!is_black(le)) L += T * le * power_heuristic(ps.pdf, pdf);
+    }
+    break;
+  }
+  return L;
+}
+
+Color PhotonIntegrator::multiple_scattering(const Vec3& x, const Vec3& wo,
+                                            const MediumProperties& props, double* radius) const {
+  Color L(0.0);
+  *radius = 0.0;
   if (mc_.max_depth < 2 || maps_.volume.empty()) return L;
   thread_local std::vector<PhotonNeighbor> scratch;
   const Color s =
-      volume_scattering_estimate(maps_.volume, volume_estimate_, x, wo, props.g, &scratch);
+      volume_scattering_estimate(maps_.volume, volume_estimate_, x, wo, props.g, &scratch, radius);
   for (int c = 0; c < 3; ++c)
-    if (props.sigma_s[c] > 0.0) L[c] += s[c] / props.sigma_s[c];
+    if (props.sigma_s[c] > 0.0) L[c] = s[c] / props.sigma_s[c];
   return L;
 }
 
@@ -88,6 +135,7 @@ Color PhotonIntegrator::walk_media(Ray ray, int medium, Color beta, bool camera,
                                    uint64_t* rays) const {
   Color L(0.0);
   int crossings = 0;  // interface surfaces crossed (a guard against loops)
+  Vec3 origin = ray.origin;  // a gather ray's last vertex
   for (int depth = 0; crossings < 10000;) {
     const std::optional<Hit> hit = mc_.accel->intersect(ray);
     ++*rays;
@@ -96,8 +144,27 @@ Color PhotonIntegrator::walk_media(Ray ray, int medium, Color beta, bool camera,
       beta *= f.weight;
       if (is_black(beta)) break;
       if (f.scattered) {
-        L += beta * in_scattered(ray.at(f.t), -ray.direction, f.props, medium, rng, rays);
-        break;
+        const Vec3 x = ray.at(f.t);
+        L += beta * single_scattering(x, -ray.direction, f.props.g, medium, rng, rays);
+        double radius = 0.0;
+        const Color multiple = multiple_scattering(x, -ray.direction, f.props, &radius);
+        if (camera || !(glm::length(x - origin) < short_ray_ * radius) ||
+            depth + 1 >= mc_.max_depth) {
+          L += beta * multiple;
+          break;
+        }
+        // A gather ray's medium vertex closer to its origin than short_ray volume radii: the
+        // ball of the estimate would reach through the origin's wall, where no photons are
+        // (the boundary bias of the volume estimate, Jensen 2001 section 10.3). As on surfaces
+        // (gather_continue), single scattering there and one phase-sampled bounce further.
+        const PhaseSample ps = HGPhase{f.props.g}.sample(-ray.direction, rng.next_2d());
+        const double q = std::min(1.0, std::max({beta.r, beta.g, beta.b}));
+        if (!(q > 0.0) || rng.next_float01() >= q) break;
+        beta /= q;
+        origin = x;
+        ray = Ray{x, ps.wi, 0.0, kInfinity};
+        ++depth;
+        continue;
       }
     }
     if (!hit) {

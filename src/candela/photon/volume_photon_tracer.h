@@ -48,11 +48,20 @@ inline bool has_participating_media(const Scene& scene, const SceneMedia& media)
   return false;
 }
 
-// The medium at the start of an emitted ray: the medium just in front of its origin.
-inline int medium_at_emission(const SceneMedia& media, const Ray& ray) {
-  const double scale =
-      1.0 + std::max({std::abs(ray.origin.x), std::abs(ray.origin.y), std::abs(ray.origin.z)});
-  return media.medium_at(ray.origin + ray.direction * (1e-6 * scale));
+// The medium an emitted ray starts in: the side it approaches of the first boundary along the
+// ray itself (SceneMedia::medium_at's rule, cast along the ray rather than a fixed probe
+// direction, so that an origin on an emitting boundary is resolved on the side the ray leaves
+// into); the top-level medium when it meets none.
+inline int medium_along(const Scene& scene, const Accel& accel, const SceneMedia& media,
+                        Ray ray) {
+  for (int guard = 0; guard < 10000; ++guard) {
+    const std::optional<Hit> h = accel.intersect(ray);
+    if (!h) break;
+    const MediumInterface& mi = media.interface_of(*h);
+    if (mi.transition) return (!h->front_face == mi.inside_is_back) ? mi.inside : mi.outside;
+    ray = spawn_ray(h->p, h->n_geo, ray.direction);
+  }
+  return scene.medium;
 }
 
 // As trace_photon_path, in a scene with media (no light path expressions: the automaton's state
@@ -68,7 +77,7 @@ bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media,
   Ray ray = e->ray;
   Color power = e->flux;
   bool caustic = false;
-  int current = medium_at_emission(media, ray);
+  int current = medium_along(c.scene, c.accel, media, ray);
   int depth = 0;              // events so far
   int crossings = 0;          // interface surfaces crossed (a guard)
   bool first_segment = true;  // no event yet: the emitted ray's straight line

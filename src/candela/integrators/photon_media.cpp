@@ -134,7 +134,7 @@ Color PhotonIntegrator::surface_in_media(const SurfaceInteraction& si, int mediu
 Color PhotonIntegrator::walk_media(Ray ray, int medium, Color beta, bool camera, Pcg32& rng,
                                    uint64_t* rays) const {
   Color L(0.0);
-  int crossings = 0;  // interface surfaces crossed (a guard against loops)
+  int crossings = 0;         // interface surfaces crossed (a guard against loops)
   Vec3 origin = ray.origin;  // a gather ray's last vertex
   for (int depth = 0; crossings < 10000;) {
     const std::optional<Hit> hit = mc_.accel->intersect(ray);

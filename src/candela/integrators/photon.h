@@ -77,8 +77,8 @@ class PhotonIntegrator : public Integrator {
 
   // --- With participating media (photon_media.cpp).
   // The radiance a ray in `medium` with throughput beta brings back: at a medium scattering
-  // event single + multiple scattering, at the first non-specular surface the camera's estimate (camera) or the
-  // global map (a gather ray); emission is counted on camera rays only.
+  // event single + multiple scattering, at the first non-specular surface the camera's estimate
+  // (camera) or the global map (a gather ray); emission is counted on camera rays only.
   Color walk_media(Ray ray, int medium, Color beta, bool camera, Pcg32& rng, uint64_t* rays) const;
   // L_s at a medium vertex: single scattering by next-event estimation (the light's direct
   // in-scattered radiance), multiple scattering from the volume map (*radius: its radius).
@@ -93,6 +93,7 @@ class PhotonIntegrator : public Integrator {
   const Scene* scene_ = nullptr;
   SceneMedia media_;
   bool media_active_ = false;  // has_participating_media
+  Bounds3 media_bounds_;       // where media end (photon/volume_photon_tracer.h)
   VolumeEstimateOptions volume_estimate_;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
   PhotonMaps maps_;

@@ -7,9 +7,11 @@
 // Bounds: the photon maps make the pixels of one render correlated (they share photons), so the
 // film's per-pixel variance does not bound the image mean. The furnace test renders R
 // independent replicates (seeds 1..R: independent photon maps and eye samples) and bounds the
-// mean of their image means by 5 standard errors estimated from the replicates' spread. In the
-// furnace the density of surface and volume photons is uniform, so the density estimates are
-// unbiased up to the truncation of the gathering ball at the wall (a few 0.1 %, see the docs).
+// mean of their image means by 5 standard errors estimated from the replicates' spread
+// (CANDELA_PRINT_REPLICATES=1 prints them). Without a medium that is the whole bound; with one, 5 %
+// is added for the deficit of sparse volume maps measured at this photon count
+// (docs/INTEGRATORS.md, photon, "Media": 2-5 % at 20 000 photons, -0.9 +- 0.8 % at 200 000, not yet
+// pinned down).
 #include <gtest/gtest.h>
 
 #include <fmt/format.h>

@@ -1,0 +1,211 @@
+// `photon` in scenes with participating media (docs/INTEGRATORS.md, photon, "Media").
+//
+// Eye rays (and final-gathering rays) track their medium as photons do
+// (photon/volume_photon_tracer.h) and sample a free flight on every segment
+// (PreparedMedium::sample_free_flight, delta tracking with spectral MIS; pbrt 4e section 14.2).
+// At a real scattering event x the ray stops and adds beta L_s(x, wo), with
+//   L_s = L_single + L_multiple:
+//   L_single    next-event estimation: one light sample, the Henyey-Greenstein phase function and
+//               the transmittance of the shadow ray through every medium it crosses
+//               (SceneMedia::shadow_transmittance), p li T / pdf (pbrt 4e section 14.3.1);
+//   L_multiple  the volume photon map's estimate (photon/volume_estimate.h; Jensen & Christensen
+//               1998 eq. 9), whose photons all had an earlier event, so that the two partition
+//               the in-scattered light as direct light and the global map do on surfaces.
+// The volume map is read directly at the eye ray's medium vertex (no final gathering in media):
+// Jensen & Christensen's ray-marching estimator, with the march replaced by one free-flight
+// sample per ray (unbiased in the distance, as `path` does), so that the pixel's samples
+// average the estimate along the ray. At the first non-specular surface: direct light with the
+// shadow ray's transmittance, the caustic map, and final gathering whose rays take the same
+// walk and read the global map at the surface or L_s at a medium event they reach (`short_ray`
+// is not applied in media). Photons reaching surfaces through media are already attenuated by
+// their free-flight weights.
+#include "candela/integrators/photon.h"
+#include "candela/photon/volume_photon_tracer.h"
+
+#include <algorithm>
+
+#include "candela/core/sampling.h"
+
+namespace candela {
+
+Color PhotonIntegrator::single_scattering(const Vec3& x, const Vec3& wo, double g, int medium,
+                                          Pcg32& rng, uint64_t* rays) const {
+  // Two samples combined by the power heuristic (Veach 1997 section 9.2; pbrt 4e section 14.3.1,
+  // SampleLd and the phase-sampled emission): a light sample, and a phase-function sample that
+  // may reach an emitter. Light sampling alone has unbounded variance at vertices near an area
+  // light (its solid-angle pdf vanishes as the distance does); the phase sample bounds it.
+  Color L(0.0);
+  if (mc_.max_depth < 1) return L;
+  const HGPhase phase{g};
+  const double u_pick = rng.next_float01();
+  const Vec2 u_light = rng.next_2d();
+  const std::optional<LightSample> ls = mc_.lights->sample(x, u_pick, u_light);
+  if (ls && ls->pdf > 0.0 && !is_black(ls->li)) {
+    const double p = phase.eval(wo, ls->wi);
+    if (p > 0.0) {
+      const Color T = media_.shadow_transmittance(x, Vec3(0.0), ls->infinite ? ls->wi : ls->p_light,
+                                                  ls->infinite, medium, rng, rays);
+      const double w = ls->delta ? 1.0 : power_heuristic(ls->pdf, p);
+      L += ls->li * T * (w * p / ls->pdf);
+    }
+  }
+  // The phase sample: followed through `interface` surfaces with the media's transmittance to
+  // the first other surface (an emitter counts) or to the environment.
+  const PhaseSample ps = phase.sample(wo, rng.next_2d());
+  Ray ray{x, ps.wi, 0.0, kInfinity};
+  Color T(1.0);
+  for (int guard = 0; guard < 1000; ++guard) {
+    const std::optional<Hit> h = mc_.accel->intersect(ray);
+    ++*rays;
+    if (const PreparedMedium* m = media_.medium(medium)) {
+      T *= m->transmittance(ray, free_flight_end(h, media_bounds_, ray), rng);
+      if (is_black(T)) break;
+    }
+    if (!h) {
+      if (mc_.lights->has_environment()) {
+        const double pdf = mc_.lights->pdf_environment(ps.wi);
+        L += T * mc_.lights->environment_radiance(ps.wi) * power_heuristic(ps.pdf, pdf);
+      }
+      break;
+    }
+    if (media_.is_interface_material(*h)) {
+      medium = media_.interface_of(*h).after(ray.direction, h->n_geo, medium);
+      ray = spawn_ray(h->p, h->n_geo, ray.direction);
+      continue;
+    }
+    if (mc_.lights->shape_light(h->shape) >= 0) {
+      const Color le = SurfaceInteraction(*scene_, *h, -ray.direction).emitted();
+      const double pdf = mc_.lights->pdf_shape(x, h->shape, h->p, h->n_geo);
+      if (!is_black(le)) L += T * le * power_heuristic(ps.pdf, pdf);
+    }
+    break;
+  }
+  return L;
+}
+
+Color PhotonIntegrator::multiple_scattering(const Vec3& x, const Vec3& wo,
+                                            const MediumProperties& props, double* radius) const {
+  Color L(0.0);
+  *radius = 0.0;
+  if (mc_.max_depth < 2 || maps_.volume.empty()) return L;
+  thread_local std::vector<PhotonNeighbor> scratch;
+  const Color s =
+      volume_scattering_estimate(maps_.volume, volume_estimate_, x, wo, props.g, &scratch, radius);
+  for (int c = 0; c < 3; ++c)
+    if (props.sigma_s[c] > 0.0) L[c] = s[c] / props.sigma_s[c];
+  return L;
+}
+
+Color PhotonIntegrator::surface_in_media(const SurfaceInteraction& si, int medium, Pcg32& rng,
+                                         uint64_t* rays) const {
+  thread_local std::vector<PhotonNeighbor> scratch;
+  if (direct_visualisation_)
+    return radiance_estimate(maps_.global, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf,
+                             &scratch);
+  Color L(0.0);
+  if (mc_.max_depth < 1) return L;
+  // Direct light: one light picked by power, as SurfaceInteraction::sample_direct, with the
+  // shadow ray's transmittance through the media on the light's side.
+  const double u_pick = rng.next_float01();
+  const Vec2 u_light = rng.next_2d();
+  const std::optional<LightSample> ls = mc_.lights->sample(si.hit.p, u_pick, u_light, si.n_side);
+  if (ls && ls->pdf > 0.0 && !is_black(ls->li)) {
+    const double cos_i = std::abs(glm::dot(ls->wi, si.hit.n_shading));
+    const Color f = si.bsdf.eval(si.wo, ls->wi);
+    if (!is_black(f * cos_i)) {
+      const Color T =
+          media_.shadow_transmittance(si.hit.p, si.hit.n_geo, ls->infinite ? ls->wi : ls->p_light,
+                                      ls->infinite, si.medium_after(ls->wi, medium), rng, rays);
+      L += f * ls->li * T * (cos_i / ls->pdf);
+    }
+  }
+  if (mc_.max_depth < 2) return L;
+  L += radiance_estimate(maps_.caustic, estimate_, si.hit.p, si.n_side, si.wo, si.bsdf, &scratch);
+  Color gathered(0.0);
+  for (int i = 0; i < gather_rays_; ++i) {
+    const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
+    if (!b) continue;
+    gathered += walk_media(si.spawn(b->sample.wi), si.medium_after(b->sample.wi, medium), b->weight,
+                           false, rng, rays);
+  }
+  return L + gathered / static_cast<double>(gather_rays_);
+}
+
+Color PhotonIntegrator::walk_media(Ray ray, int medium, Color beta, bool camera, Pcg32& rng,
+                                   uint64_t* rays) const {
+  Color L(0.0);
+  int crossings = 0;         // interface surfaces crossed (a guard against loops)
+  Vec3 origin = ray.origin;  // a gather ray's last vertex
+  for (int depth = 0; crossings < 10000;) {
+    const std::optional<Hit> hit = mc_.accel->intersect(ray);
+    ++*rays;
+    if (const PreparedMedium* m = media_.medium(medium); m && !m->is_vacuum()) {
+      const FreeFlight f =
+          m->sample_free_flight(ray, free_flight_end(hit, media_bounds_, ray), rng);
+      beta *= f.weight;
+      if (is_black(beta)) break;
+      if (f.scattered) {
+        const Vec3 x = ray.at(f.t);
+        L += beta * single_scattering(x, -ray.direction, f.props.g, medium, rng, rays);
+        double radius = 0.0;
+        const Color multiple = multiple_scattering(x, -ray.direction, f.props, &radius);
+        if (camera || !(glm::length(x - origin) < short_ray_ * radius) ||
+            depth + 1 >= mc_.max_depth) {
+          L += beta * multiple;
+          break;
+        }
+        // A gather ray's medium vertex closer to its origin than short_ray volume radii: the
+        // ball of the estimate would reach through the origin's wall, where no photons are
+        // (the boundary bias of the volume estimate, Jensen 2001 section 10.3). As on surfaces
+        // (gather_continue), single scattering there and one phase-sampled bounce further.
+        const PhaseSample ps = HGPhase{f.props.g}.sample(-ray.direction, rng.next_2d());
+        const double q = std::min(1.0, std::max({beta.r, beta.g, beta.b}));
+        if (!(q > 0.0) || rng.next_float01() >= q) break;
+        beta /= q;
+        origin = x;
+        ray = Ray{x, ps.wi, 0.0, kInfinity};
+        ++depth;
+        continue;
+      }
+    }
+    if (!hit) {
+      // The environment seen through the media: light reached by delta events only on camera
+      // rays; on gather rays direct light, which light sampling counts.
+      if (camera && mc_.lights->has_environment())
+        L += beta * mc_.lights->environment_radiance(ray.direction);
+      break;
+    }
+    SurfaceInteraction si(*scene_, *hit, -ray.direction);
+    si.media = media_.interface_of(*hit);
+    if (media_.is_interface_material(*hit)) {  // an invisible boundary: no event
+      medium = si.medium_after(ray.direction, medium);
+      ray = si.spawn(ray.direction);
+      ++crossings;
+      continue;
+    }
+    beta *= si.transmittance(hit->t);
+    if (camera) L += beta * si.emitted();
+    if (si.bsdf.is_black() || is_black(beta)) break;
+    if (!si.bsdf.is_delta_only()) {
+      if (camera) {
+        L += beta * surface_in_media(si, medium, rng, rays);
+      } else {
+        double radius = 0.0;
+        L += beta * global_radiance(si, &radius);
+      }
+      break;
+    }
+    // Through specular surfaces (L S* as in trace_to_visible_point and gather_continue).
+    if (depth >= mc_.max_depth) break;
+    const std::optional<BsdfBounce> b = si.sample_bsdf(rng);
+    if (!b) break;
+    beta *= b->weight;
+    if (is_black(beta)) break;
+    medium = si.medium_after(b->sample.wi, medium);
+    ray = si.spawn(b->sample.wi);
+    ++depth;
+  }
+  return L;
+}
+
+}  // namespace candela

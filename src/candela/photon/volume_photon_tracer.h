@@ -1,0 +1,193 @@
+// Photon tracing through participating media (Jensen & Christensen 1998, "Efficient simulation
+// of light transport in scenes with participating media using photon maps", section 3; Jensen
+// 2001, chapter 10). A photon knows the medium it is in (SceneMedia: the medium at the light,
+// then MediumInterface::after at every boundary). On each segment it samples a free flight
+// (PreparedMedium::sample_free_flight: delta tracking with spectral MIS); at a real scattering
+// event visit_volume sees a volume photon (position, incoming direction, power after the
+// flight's weight), and the photon continues in a direction sampled from the Henyey-Greenstein
+// phase function, which is perfect importance sampling (weight p / pdf = 1). Russian roulette on
+// the event's weight w (Jensen 2001 section 10.2.2: survive with the albedo): the photon
+// survives with probability q = min(1, max channel of w) and its power becomes Phi w / q, so a
+// grey medium of albedo a keeps the photon's power and absorbs a fraction 1 - a of the photons.
+// Surfaces with the `interface` material are crossed without an event; dielectrics with an
+// interior change the medium on transmission. Surface events are as in trace_photon_path, with
+// depth counting every earlier event (surface or medium).
+//
+// Stored power at a scattering event: the flight's weight is sigma_s T / p(t) (medium.h), so the
+// stored power per unit volume is, in expectation, the flux scattered there per unit volume,
+// sigma_s(x) int L(x, w') dw' (Jensen & Christensen 1998 eq. 5); the in-scattered radiance
+// estimate divides by sigma_s (photon/volume_estimate.h).
+#pragma once
+
+#include <algorithm>
+#include <optional>
+
+#include "candela/media/phase.h"
+#include "candela/media/scene_media.h"
+#include "candela/photon/photon_tracer.h"
+
+namespace candela {
+
+// One medium scattering event of a photon path.
+struct VolumePhotonEvent {
+  Vec3 p;       // the event's position
+  Vec3 wo;      // unit, towards where the photon came from
+  Color power;  // flux (W) of the emitted sample's path scattered here
+  int depth;    // events before this one (0: straight from the light)
+};
+
+// Whether media change anything in `scene` (prepared `media`): a medium that is not vacuum, or a
+// surface with the `interface` material. Without, `photon` and `sppm` take their medium-free
+// code (bit-identical images for sigma_a = sigma_s = 0).
+inline bool has_participating_media(const Scene& scene, const SceneMedia& media) {
+  if (media.empty()) return false;
+  for (std::size_t i = 0; i < scene.media.size(); ++i)
+    if (!media.medium(static_cast<int>(i))->is_vacuum()) return true;
+  for (const Material& m : scene.materials)
+    if (std::holds_alternative<InterfaceMaterial>(m.model)) return true;
+  return false;
+}
+
+// The medium an emitted ray starts in: the side it approaches of the first boundary along the
+// ray itself (SceneMedia::medium_at's rule, cast along the ray rather than a fixed probe
+// direction, so that an origin on an emitting boundary is resolved on the side the ray leaves
+// into); the top-level medium when it meets none.
+inline int medium_along(const Scene& scene, const Accel& accel, const SceneMedia& media, Ray ray) {
+  for (int guard = 0; guard < 10000; ++guard) {
+    const std::optional<Hit> h = accel.intersect(ray);
+    if (!h) break;
+    const MediumInterface& mi = media.interface_of(*h);
+    if (mi.transition) return (!h->front_face == mi.inside_is_back) ? mi.inside : mi.outside;
+    ray = spawn_ray(h->p, h->n_geo, ray.direction);
+  }
+  return scene.medium;
+}
+
+// Where a ray leaves the box b (0 if it misses it).
+inline double media_exit_distance(const Bounds3& b, const Ray& ray) {
+  double t0 = 0.0, t1 = kInfinity;
+  for (int i = 0; i < 3; ++i) {
+    const double inv = 1.0 / ray.direction[i];
+    double a = (b.lo[i] - ray.origin[i]) * inv, c = (b.hi[i] - ray.origin[i]) * inv;
+    if (a > c) std::swap(a, c);
+    if (!(a <= c)) continue;  // direction 0 and origin inside the slab: NaN, no constraint
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t1 : 0.0;
+}
+
+// The free flight's end on a ray: epsilon short of the surface it hits (so that a medium
+// vertex never lies beyond it by rounding), else where it leaves the media's box; as `path`.
+inline double free_flight_end(const std::optional<Hit>& hit, const Bounds3& b, const Ray& ray) {
+  return hit ? std::max(0.0, hit->t - ray_epsilon(hit->p)) : media_exit_distance(b, ray);
+}
+
+// Where a ray enters the box b (0 from inside; infinity if it misses it).
+inline double media_entry_distance(const Bounds3& b, const Ray& ray) {
+  double t0 = 0.0, t1 = kInfinity;
+  for (int i = 0; i < 3; ++i) {
+    const double inv = 1.0 / ray.direction[i];
+    double a = (b.lo[i] - ray.origin[i]) * inv, c = (b.hi[i] - ray.origin[i]) * inv;
+    if (a > c) std::swap(a, c);
+    if (!(a <= c)) continue;
+    t0 = std::max(t0, a);
+    t1 = std::min(t1, c);
+  }
+  return t0 <= t1 ? t0 : kInfinity;
+}
+
+// A photon's free flight over [0, t_end]: outside the media's box (a light outside the scene's
+// geometry) only the transmittance applies, as on `path`'s shadow rays, which attenuate all the
+// way to the light but scatter only inside the box; inside, delta tracking. Returns the flight
+// with t measured on `ray`.
+inline FreeFlight photon_free_flight(const PreparedMedium& m, const Bounds3& b, const Ray& ray,
+                                     double t_end, Pcg32& rng) {
+  const double t_in = std::min(media_entry_distance(b, ray), t_end);
+  Color outside(1.0);
+  if (t_in > 0.0) outside = m.transmittance(ray, t_in, rng);
+  FreeFlight f;
+  if (t_in < t_end) {
+    Ray inner = ray;
+    inner.origin = ray.at(t_in);
+    f = m.sample_free_flight(inner, t_end - t_in, rng);
+    f.t += t_in;
+  }
+  f.weight *= outside;
+  return f;
+}
+
+// As trace_photon_path, in a scene with media (no light path expressions: the automaton's state
+// stays that after L). visit_volume(event) says whether the photon goes on.
+template <class Visit, class VisitVolume>
+bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media, Pcg32& rng,
+                                int max_depth, Visit&& visit, VisitVolume&& visit_volume) {
+  const double u_pick = rng.next_float01();
+  const Vec2 u_pos = rng.next_2d();
+  const Vec2 u_dir = rng.next_2d();
+  const std::optional<EmissionSample> e = c.lights.sample_emission(u_pick, u_pos, u_dir);
+  if (!e) return false;
+  Ray ray = e->ray;
+  Color power = e->flux;
+  bool caustic = false;
+  int current = medium_along(c.scene, c.accel, media, ray);
+  int depth = 0;      // events so far
+  int crossings = 0;  // interface surfaces crossed (a guard)
+  const Bounds3& bounds = media.extent();  // where unbounded media end, as in `path`
+  bool first_segment = true;  // no event yet: the emitted ray's straight line
+  double travelled = 0.0;     // along it, through interface surfaces (for photon_attenuation)
+  while (crossings < 10000) {
+    const std::optional<Hit> hit = c.accel.intersect(ray);
+    const PreparedMedium* m = media.medium(current);
+    if (m && !m->is_vacuum()) {
+      const FreeFlight f =
+          photon_free_flight(*m, bounds, ray, free_flight_end(hit, bounds, ray), rng);
+      power *= f.weight;
+      if (f.scattered) {
+        if (first_segment) power *= photon_attenuation(*e, travelled + f.t);
+        if (is_black(power)) break;
+        const Vec3 x = ray.origin + ray.direction * f.t;
+        if (!visit_volume(VolumePhotonEvent{x, -ray.direction, power, depth})) break;
+        if (depth >= max_depth) break;
+        const double survive = std::min(1.0, std::max({f.weight.r, f.weight.g, f.weight.b}));
+        if (!(survive > 0.0) || rng.next_float01() >= survive) break;
+        power /= survive;
+        const PhaseSample s = HGPhase{f.props.g}.sample(-ray.direction, rng.next_2d());
+        ray = Ray{x, s.wi, 0.0, kInfinity};
+        caustic = false;
+        first_segment = false;
+        ++depth;
+        continue;
+      }
+    }
+    if (!hit) break;
+    SurfaceInteraction si(c.scene, *hit, -ray.direction);
+    si.media = media.interface_of(*hit);
+    if (media.is_interface_material(*hit)) {  // an invisible boundary: no event
+      current = si.medium_after(ray.direction, current);
+      if (first_segment) travelled += glm::length(hit->p - ray.origin);
+      ray = si.spawn(ray.direction);
+      ++crossings;
+      continue;
+    }
+    if (first_segment) power *= photon_attenuation(*e, travelled + hit->t);
+    first_segment = false;
+    power *= si.transmittance(hit->t);
+    if (is_black(power) || si.bsdf.is_black()) break;
+    if (!visit(PhotonEvent{si, power, depth, caustic, 0})) break;
+    if (depth >= max_depth) break;
+    const std::optional<BsdfBounce> b = si.sample_bsdf(rng, TransportMode::kImportance);
+    if (!b) break;
+    const Color& weight = b->weight;
+    const double survive = std::min(1.0, std::max({weight.r, weight.g, weight.b}));
+    if (!(survive > 0.0) || rng.next_float01() >= survive) break;
+    power *= weight / survive;
+    caustic = b->sample.is_delta() && (depth == 0 || caustic);
+    current = si.medium_after(b->sample.wi, current);
+    ray = si.spawn(b->sample.wi);
+    ++depth;
+  }
+  return true;
+}
+
+}  // namespace candela

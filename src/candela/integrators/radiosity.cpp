@@ -113,6 +113,10 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   if (!is_black(scene.ambient) && scene.ambient != Color(0.2))
     log_info("radiosity: the OpenGL ambient term is ignored (interreflection is computed instead)");
   note_fog_ignored(scene, "radiosity");
+  if (!scene.media.empty())
+    log_warning(
+        "radiosity: participating media (`media`, `medium`) are ignored: radiosity exchanges "
+        "light between surfaces through vacuum (use `path` or `photon` for media)");
 
   // The display mode and the light path expressions first: an expression that this method
   // cannot render exactly is refused before the solve.

@@ -83,7 +83,6 @@ void PhotonIntegrator::prepare(const Scene& scene) {
   const double scene_radius = bounding_sphere_radius(mc_.accel->bounds());
   media_.prepare(scene, *mc_.accel);
   media_active_ = has_participating_media(scene, media_);
-  media_bounds_ = media_.extent();  // SceneMedia::extent: the same cut as `path`
   volume_estimate_.k = static_cast<int>(setting_number(scene, "photon", "volume_k"));
   volume_estimate_.max_radius = setting_number(scene, "photon", "volume_max_radius");
   if (volume_estimate_.max_radius == 0.0) volume_estimate_.max_radius = 0.05 * scene_radius;

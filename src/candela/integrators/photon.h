@@ -93,7 +93,6 @@ class PhotonIntegrator : public Integrator {
   const Scene* scene_ = nullptr;
   SceneMedia media_;
   bool media_active_ = false;  // has_participating_media
-  Bounds3 media_bounds_;       // where media end (photon/volume_photon_tracer.h)
   VolumeEstimateOptions volume_estimate_;
   MonteCarloScene mc_;  // accel, camera, lights, max_depth
   PhotonMaps maps_;

@@ -58,7 +58,7 @@ Color PhotonIntegrator::single_scattering(const Vec3& x, const Vec3& wo, double 
     const std::optional<Hit> h = mc_.accel->intersect(ray);
     ++*rays;
     if (const PreparedMedium* m = media_.medium(medium)) {
-      T *= m->transmittance(ray, free_flight_end(h, media_bounds_, ray), rng);
+      T *= m->transmittance(ray, free_flight_end(h, media_, ray), rng);
       if (is_black(T)) break;
     }
     if (!h) {
@@ -141,7 +141,7 @@ Color PhotonIntegrator::walk_media(Ray ray, int medium, Color beta, bool camera,
     ++*rays;
     if (const PreparedMedium* m = media_.medium(medium); m && !m->is_vacuum()) {
       const FreeFlight f =
-          m->sample_free_flight(ray, free_flight_end(hit, media_bounds_, ray), rng);
+          m->sample_free_flight(ray, free_flight_end(hit, media_, ray), rng);
       beta *= f.weight;
       if (is_black(beta)) break;
       if (f.scattered) {

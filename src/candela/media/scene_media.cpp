@@ -75,7 +75,7 @@ void SceneMedia::prepare(const Scene& scene, const Accel& accel) {
     if (std::holds_alternative<InterfaceMaterial>(m.model)) has_interface_surfaces_ = true;
 }
 
-double SceneMedia::exit_distance(const Ray& ray) const {
+std::optional<std::pair<double, double>> SceneMedia::extent_interval(const Ray& ray) const {
   double t0 = 0.0, t1 = kInfinity;
   for (int i = 0; i < 3; ++i) {
     const double inv = 1.0 / ray.direction[i];
@@ -85,7 +85,8 @@ double SceneMedia::exit_distance(const Ray& ray) const {
     t0 = std::max(t0, a);
     t1 = std::min(t1, c);
   }
-  return t0 <= t1 ? t1 : 0.0;
+  if (!(t0 <= t1)) return std::nullopt;
+  return std::pair{t0, t1};
 }
 
 int SceneMedia::resolve_exterior(int shape, std::vector<int>& state) {

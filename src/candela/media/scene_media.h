@@ -12,6 +12,8 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
+#include <utility>
 #include <vector>
 
 #include "candela/core/rng.h"
@@ -65,8 +67,14 @@ class SceneMedia {
   // random-walk forever (a 3-D walk is transient); with it, the light lost is the light that
   // scatters back from more than one scene diagonal outside the scene.
   const Bounds3& extent() const { return extent_; }
+  // The part [t_in, t_out] of `ray` inside the extent (t_in = 0 from inside); nullopt if the
+  // ray misses it.
+  std::optional<std::pair<double, double>> extent_interval(const Ray& ray) const;
   // The distance along `ray` to where it leaves the extent (0 if it misses it).
-  double exit_distance(const Ray& ray) const;
+  double exit_distance(const Ray& ray) const {
+    const auto i = extent_interval(ray);
+    return i ? i->second : 0.0;
+  }
 
   // The medium at point p (a ray cast from p, see above), ignoring shape `skip`.
   int medium_at(const Vec3& p, int skip = -1) const;

@@ -63,47 +63,21 @@ inline int medium_along(const Scene& scene, const Accel& accel, const SceneMedia
   return scene.medium;
 }
 
-// Where a ray leaves the box b (0 if it misses it).
-inline double media_exit_distance(const Bounds3& b, const Ray& ray) {
-  double t0 = 0.0, t1 = kInfinity;
-  for (int i = 0; i < 3; ++i) {
-    const double inv = 1.0 / ray.direction[i];
-    double a = (b.lo[i] - ray.origin[i]) * inv, c = (b.hi[i] - ray.origin[i]) * inv;
-    if (a > c) std::swap(a, c);
-    if (!(a <= c)) continue;  // direction 0 and origin inside the slab: NaN, no constraint
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-  }
-  return t0 <= t1 ? t1 : 0.0;
-}
-
 // The free flight's end on a ray: epsilon short of the surface it hits (so that a medium
 // vertex never lies beyond it by rounding), else where it leaves the media's box; as `path`.
-inline double free_flight_end(const std::optional<Hit>& hit, const Bounds3& b, const Ray& ray) {
-  return hit ? std::max(0.0, hit->t - ray_epsilon(hit->p)) : media_exit_distance(b, ray);
-}
-
-// Where a ray enters the box b (0 from inside; infinity if it misses it).
-inline double media_entry_distance(const Bounds3& b, const Ray& ray) {
-  double t0 = 0.0, t1 = kInfinity;
-  for (int i = 0; i < 3; ++i) {
-    const double inv = 1.0 / ray.direction[i];
-    double a = (b.lo[i] - ray.origin[i]) * inv, c = (b.hi[i] - ray.origin[i]) * inv;
-    if (a > c) std::swap(a, c);
-    if (!(a <= c)) continue;
-    t0 = std::max(t0, a);
-    t1 = std::min(t1, c);
-  }
-  return t0 <= t1 ? t0 : kInfinity;
+inline double free_flight_end(const std::optional<Hit>& hit, const SceneMedia& media,
+                              const Ray& ray) {
+  return hit ? std::max(0.0, hit->t - ray_epsilon(hit->p)) : media.exit_distance(ray);
 }
 
 // A photon's free flight over [0, t_end]: outside the media's box (a light outside the scene's
 // geometry) only the transmittance applies, as on `path`'s shadow rays, which attenuate all the
 // way to the light but scatter only inside the box; inside, delta tracking. Returns the flight
 // with t measured on `ray`.
-inline FreeFlight photon_free_flight(const PreparedMedium& m, const Bounds3& b, const Ray& ray,
-                                     double t_end, Pcg32& rng) {
-  const double t_in = std::min(media_entry_distance(b, ray), t_end);
+inline FreeFlight photon_free_flight(const PreparedMedium& m, const SceneMedia& media,
+                                     const Ray& ray, double t_end, Pcg32& rng) {
+  const auto inside = media.extent_interval(ray);
+  const double t_in = std::min(inside ? inside->first : kInfinity, t_end);
   Color outside(1.0);
   if (t_in > 0.0) outside = m.transmittance(ray, t_in, rng);
   FreeFlight f;
@@ -133,7 +107,6 @@ bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media,
   int current = medium_along(c.scene, c.accel, media, ray);
   int depth = 0;      // events so far
   int crossings = 0;  // interface surfaces crossed (a guard)
-  const Bounds3& bounds = media.extent();  // where unbounded media end, as in `path`
   bool first_segment = true;  // no event yet: the emitted ray's straight line
   double travelled = 0.0;     // along it, through interface surfaces (for photon_attenuation)
   while (crossings < 10000) {
@@ -141,7 +114,7 @@ bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media,
     const PreparedMedium* m = media.medium(current);
     if (m && !m->is_vacuum()) {
       const FreeFlight f =
-          photon_free_flight(*m, bounds, ray, free_flight_end(hit, bounds, ray), rng);
+          photon_free_flight(*m, media, ray, free_flight_end(hit, media, ray), rng);
       power *= f.weight;
       if (f.scattered) {
         if (first_segment) power *= photon_attenuation(*e, travelled + f.t);

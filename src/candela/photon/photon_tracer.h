@@ -50,6 +50,15 @@ struct PhotonEvent {
 lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, double u,
                         Color* weight);
 
+// The emitted sample that starts a photon path: a light picked by power, a point and a direction
+// on it, from five random numbers drawn in that order (surface and volume tracers alike).
+inline std::optional<EmissionSample> sample_photon_emission(const PhotonContext& c, Pcg32& rng) {
+  const double u_pick = rng.next_float01();
+  const Vec2 u_pos = rng.next_2d();
+  const Vec2 u_dir = rng.next_2d();
+  return c.lights.sample_emission(u_pick, u_pos, u_dir);
+}
+
 // Traces one photon: calls visit(event) at every surface hit (delta or not) and continues by
 // BSDF sampling with Russian roulette while visit returns true, for at most max_depth bounces.
 // With an automaton (direction kLightToEye) the events label each PhotonEvent::state.
@@ -57,10 +66,7 @@ lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, d
 template <class Visit>
 bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&& visit,
                        const lpe::Automaton* automaton = nullptr) {
-  const double u_pick = rng.next_float01();
-  const Vec2 u_pos = rng.next_2d();
-  const Vec2 u_dir = rng.next_2d();
-  const std::optional<EmissionSample> e = c.lights.sample_emission(u_pick, u_pos, u_dir);
+  const std::optional<EmissionSample> e = sample_photon_emission(c, rng);
   if (!e) return false;
   Ray ray = e->ray;
   Color power = e->flux;

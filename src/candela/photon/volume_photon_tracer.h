@@ -96,10 +96,7 @@ inline FreeFlight photon_free_flight(const PreparedMedium& m, const SceneMedia& 
 template <class Visit, class VisitVolume>
 bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media, Pcg32& rng,
                                 int max_depth, Visit&& visit, VisitVolume&& visit_volume) {
-  const double u_pick = rng.next_float01();
-  const Vec2 u_pos = rng.next_2d();
-  const Vec2 u_dir = rng.next_2d();
-  const std::optional<EmissionSample> e = c.lights.sample_emission(u_pick, u_pos, u_dir);
+  const std::optional<EmissionSample> e = sample_photon_emission(c, rng);
   if (!e) return false;
   Ray ray = e->ray;
   Color power = e->flux;

@@ -8,6 +8,7 @@
 
 #include "candela/job/render_job.h"
 #include "candela/scene/scene_json.h"
+#include "fog_closed_form.h"
 #include "local_reference.h"
 
 namespace candela {
@@ -48,15 +49,6 @@ std::string with_fog(const ref::Scene& s, const std::string& fog) {
   return json.insert(1, "\"fog\": " + fog + ", ");
 }
 
-// The closed forms of OpenGL 2.1 section 3.10, written out here independently of opengl_fog.cpp.
-double closed_form_factor(const std::string& mode, double density, double start, double end,
-                          double z) {
-  const double f = mode == "linear" ? (end - z) / (end - start)
-                   : mode == "exp"  ? std::exp(-density * z)
-                                    : std::exp(-std::pow(density * z, 2.0));
-  return std::clamp(f, 0.0, 1.0);
-}
-
 struct FogCase {
   std::string mode;
   double density, start, end;
@@ -85,8 +77,8 @@ void expect_fogged_reference(const FogCase& fog) {
         continue;
       }
       if (hit->edge_distance < 1e-6) continue;
-      const double f = closed_form_factor(fog.mode, fog.density, fog.start, fog.end,
-                                          glm::length(hit->p - s.eye));
+      const double f = test::closed_form_fog_factor(fog.mode, fog.density, fog.start, fog.end,
+                                                    glm::length(hit->p - s.eye));
       f_min = std::min(f_min, f);
       f_max = std::max(f_max, f);
       const V expected = f * ref::opengl(s, *hit, d) + (1.0 - f) * fog.color;

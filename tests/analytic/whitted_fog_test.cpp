@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "candela/camera/camera.h"
+#include "fog_closed_form.h"
 #include "lpe_render.h"
 #include "render_util.h"
 
@@ -38,14 +39,6 @@ std::string mirror_scene(const std::string& fog) {
 })";
 }
 
-double closed_form_factor(const std::string& mode, double density, double start, double end,
-                          double z) {
-  const double f = mode == "linear" ? (end - z) / (end - start)
-                   : mode == "exp"  ? std::exp(-density * z)
-                                    : std::exp(-std::pow(density * z, 2.0));
-  return std::clamp(f, 0.0, 1.0);
-}
-
 TEST(WhittedFog, MirrorReflectionIsFoggedAlongBothSegments) {
   const Color k(0.9, 0.7, 0.5), wall(0.8, 0.6, 0.4), fog_colour(0.3, 0.4, 0.5);
   struct Case {
@@ -69,8 +62,8 @@ TEST(WhittedFog, MirrorReflectionIsFoggedAlongBothSegments) {
         const double d1 = 5.0 / reflected.z;  // mirror to the wall z = 5
         d_sum_min = std::min(d_sum_min, d0 + d1);
         d_sum_max = std::max(d_sum_max, d0 + d1);
-        const double f0 = closed_form_factor(m.mode, m.density, m.start, m.end, d0);
-        const double f1 = closed_form_factor(m.mode, m.density, m.start, m.end, d1);
+        const double f0 = test::closed_form_fog_factor(m.mode, m.density, m.start, m.end, d0);
+        const double f1 = test::closed_form_fog_factor(m.mode, m.density, m.start, m.end, d1);
         const Color expected =
             f0 * (k * (f1 * wall + (1.0 - f1) * fog_colour)) + (1.0 - f0) * fog_colour;
         if (m.mode == "exp") {  // Beer-Lambert along the whole path d_0 + d_1

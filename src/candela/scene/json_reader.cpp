@@ -9,6 +9,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela::scene_json {
 
@@ -117,6 +118,8 @@ std::string strip_nlohmann_prefix(std::string message) {
 }  // namespace
 
 Json parse_json(const std::string& text, const std::string& file) {
+  // Before parsing: the document's copies, dumps and walks recurse once per level.
+  limits::check_json_depth(text, file);
   Json root;
   SaxBuilder builder(root);
   if (Json::sax_parse(text, &builder)) return root;
@@ -150,14 +153,24 @@ std::string Range::describe(std::string_view noun) const {
 // ---------------------------------------------------------------------------------------------
 std::string located(const FileContext& context, std::string_view pointer,
                     std::string_view message) {
-  if (pointer.empty()) return fmt::format("{}: {}", context.file, message);
-  return fmt::format("{}: {}: {}", context.file, pointer, message);
+  // One line, bounded: a key may hold a NUL or a newline, a value may be megabytes long (the
+  // parts that quote values cut them to limits::kMaxQuotedChars; this is the backstop).
+  constexpr std::size_t kMaxMessage = 2000;
+  const std::string text(message.substr(0, kMaxMessage));
+  if (pointer.empty()) return fmt::format("{}: {}", context.file, text);
+  return fmt::format("{}: {}: {}", context.file, limits::quote(pointer), text);
 }
 
 std::string found_text(const Json& value) {
   constexpr std::size_t kMax = 60;
   if (value.is_number_float() && !std::isfinite(value.get<double>()))
     return fmt::format("{}", value.get<double>());  // dump() would print null
+  if (value.is_string()) {  // quoted, escaped and cut before dumping megabytes
+    const std::string& s = value.get_ref<const std::string&>();
+    if (s.size() > kMax)
+      return fmt::format("\"{}...\" ({} characters)", limits::quote(s.substr(0, kMax - 10)),
+                         s.size());
+  }
   std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
   if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
   return text;
@@ -202,8 +215,14 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
   // A typo budget that grows with the word: 1 edit up to 3 letters, 2 up to 6, then 3.
   const std::size_t budget = word.size() <= 3 ? 1 : word.size() <= 6 ? 2 : 3;
   std::string best;
+  // The distance is at least the difference in length: skip the O(n m) table when that alone is
+  // over budget (a 10 MB key would otherwise cost gigabytes).
+  const auto length_gap = [&](const std::string& c) {
+    return c.size() > word.size() ? c.size() - word.size() : word.size() - c.size();
+  };
   std::size_t best_distance = budget + 1;
   for (const std::string& c : candidates) {
+    if (length_gap(c) > budget) continue;
     const std::size_t d = edit_distance(word, c);
     if (d < best_distance && d < word.size()) {  // not a replacement of the whole word
       best = c;
@@ -215,7 +234,7 @@ std::string closest_match(std::string_view word, const std::vector<std::string>&
 
 std::string did_you_mean(std::string_view word, const std::vector<std::string>& candidates) {
   const std::string best = closest_match(word, candidates);
-  return best.empty() ? std::string() : fmt::format("did you mean '{}'? ", best);
+  return best.empty() ? std::string() : fmt::format("did you mean '{}'? ", limits::quote(best));
 }
 
 std::string join(const std::vector<std::string>& words, std::string_view separator) {
@@ -381,7 +400,8 @@ std::string Node::choice(const std::vector<std::string>& choices, std::string_vi
   if (!json().is_string()) fail_expected(fmt::format("a string, one of: {}", join(choices)));
   const std::string s = json().get<std::string>();
   if (std::find(choices.begin(), choices.end(), s) == choices.end())
-    fail(fmt::format("unknown {} '{}'; {}valid {}s: {}", noun, s, did_you_mean(s, choices), noun,
+    fail(fmt::format("unknown {} '{}'; {}valid {}s: {}", noun, limits::quote(s),
+                     did_you_mean(s, choices), noun,
                      join(choices)));
   return s;
 }

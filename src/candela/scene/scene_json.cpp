@@ -14,6 +14,7 @@
 
 #include "candela/core/error.h"
 #include "candela/scene/scene_json_parts.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela {
 
@@ -145,6 +146,7 @@ void read_render(const Node& node, RenderSettings& render) {
 }
 
 std::string read_file(const std::string& path) {
+  limits::check_input_file(path, "scene file");  // before reading: /dev/zero never ends
   std::ifstream in(path, std::ios::binary);
   if (!in)
     throw InputError(fmt::format("{}: cannot open scene file: {}", path, std::strerror(errno)));
@@ -196,6 +198,7 @@ Scene load_scene_document(const Json& document, const std::string& path,
     scene.medium = scene_json::find_medium(*medium, scene);
   const int file_material_count = static_cast<int>(scene.materials.size());
   if (const auto lights = root.optional("lights")) scene_json::read_lights(*lights, scene);
+  const std::size_t file_light_count = scene.lights.size();
   if (const auto objects = root.optional("objects"))
     scene_json::read_objects(*objects, scene, file_material_count);
   if (const auto shapes = root.optional("shapes"))
@@ -206,6 +209,8 @@ Scene load_scene_document(const Json& document, const std::string& path,
   }
   if (scene.shapes.empty() && scene.instances.empty())
     throw InputError(fmt::format("{}: scene has no shapes (add some under \"shapes\")", path));
+  limits::check_scene_magnitudes(scene, static_cast<std::size_t>(file_material_count),
+                                 file_light_count);
   return scene;
 }
 

@@ -141,7 +141,15 @@ void read_gltf_shape(const Node& shape, const std::optional<Transform>& transfor
     out.type = "gltf";
     out.pointer = shape.pointer();
     m.mesh.material = material ? *material : materials[m.mesh.material];
-    transform_mesh(m.mesh, make_transform(outer.matrix * m.to_world));
+    const Mat4 to_world = outer.matrix * m.to_world;
+    if (const std::string problem = transform_problem(to_world); !problem.empty()) {
+      // A node scaled to zero is glTF's way of hiding it: nothing to draw (a warning).
+      if (problem.find("non-singular") == std::string::npos)
+        file.fail(fmt::format("{}: a mesh's node transform: {}", path, problem));
+      shape.warn(fmt::format("{}: a mesh whose node transform is singular is left out", path));
+      continue;
+    }
+    transform_mesh(m.mesh, make_transform(to_world));
     out.geometry = std::move(m.mesh);
     scene.shapes.push_back(std::move(out));
   }

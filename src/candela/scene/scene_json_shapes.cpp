@@ -71,11 +71,10 @@ Mat4 read_matrix(const Node& node) {
                     "[{}, {}, {}, {}]",
                     rows[3][0], rows[3][1], rows[3][2], rows[3][3]));
   const Mat4 m = matrix_from_rows(rows);
-  double largest = 0.0;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) largest = std::max(largest, std::abs(rows[r][c]));
-  if (!(std::abs(glm::determinant(Mat3(m))) > 1e-12 * largest * largest * largest))
+  const std::string problem = transform_problem(m);
+  if (problem.find("non-singular") != std::string::npos)
     node.fail_expected("an invertible matrix (its upper-left 3x3 has determinant 0)");
+  if (!problem.empty()) node.fail(problem);
   return m;
 }
 
@@ -101,7 +100,11 @@ Transform read_transform(const Node& node) {
     if (!(glm::length(axis) > 0.0)) rotate->fail_expected("a non-zero rotation axis");
   }
   const Vec3 translate = node.vec3_or("translate", Vec3(0.0));
-  return make_transform(compose_srt(scale, axis, degrees, translate));
+  const Mat4 m = compose_srt(scale, axis, degrees, translate);
+  // Each factor is fine alone yet the product may not be: scale 1e-300 has determinant 1e-900.
+  const std::string problem = transform_problem(m);
+  if (!problem.empty()) node.fail(problem);
+  return make_transform(m);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -3,6 +3,8 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/density_grid.cpp
   ${CMAKE_CURRENT_LIST_DIR}/vdb_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/json_reader.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_limits.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_magnitudes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/load_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/convert_scene.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json.cpp

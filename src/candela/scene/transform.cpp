@@ -4,7 +4,10 @@
 #include <cmath>
 #include <utility>
 
+#include <fmt/format.h>
+
 #include "candela/core/error.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela {
 
@@ -15,6 +18,34 @@ Transform make_transform(const Mat4& matrix) {
   t.matrix = matrix;
   t.normal_matrix = glm::transpose(glm::inverse(linear));
   return t;
+}
+
+std::string transform_problem(const Mat4& matrix) {
+  double largest = 0.0;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!std::isfinite(matrix[c][r]))
+        return fmt::format("expected a transform of finite numbers, found {} in row {}, column {}",
+                           matrix[c][r], r, c);
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) largest = std::max(largest, std::abs(matrix[c][r]));
+  if (!(largest >= limits::kMinTransformScale && largest <= limits::kMaxTransformScale))
+    return fmt::format(
+        "expected a transform whose largest scale/rotation entry is in [{:g}, {:g}] "
+        "(docs/SCENE_FORMAT.md \"Limits\"), found {:g}",
+        limits::kMinTransformScale, limits::kMaxTransformScale, largest);
+  const Mat3 normalised = Mat3(matrix) / largest;
+  const double det = glm::determinant(normalised);
+  if (!(std::abs(det) > limits::kMinRelativeDeterminant))
+    return fmt::format(
+        "expected a non-singular transform (|det| of its 3x3 part / its largest entry^3 > {:g}), "
+        "found {:.3g}: it flattens shapes onto a plane, a line or a point",
+        limits::kMinRelativeDeterminant, det);
+  const Vec3 t(matrix[3]);
+  if (!limits::representable_point(t))
+    return fmt::format("expected a translation within +-{:g} scene units, found [{:g}, {:g}, {:g}]",
+                       limits::kMaxCoordinate, t.x, t.y, t.z);
+  return {};
 }
 
 Mat4 scale_matrix(const Vec3& s) {

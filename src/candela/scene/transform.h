@@ -15,6 +15,7 @@
 #pragma once
 
 #include <optional>
+#include <string>
 
 #include "candela/core/math.h"
 #include "candela/scene/scene.h"
@@ -33,8 +34,15 @@ struct Transform {
   bool is_identity() const { return matrix == Mat4(1.0); }
 };
 
-// The transform of an affine matrix, which must be invertible (CANDELA_CHECK).
+// The transform of an affine matrix, which must be invertible (CANDELA_CHECK; user input is
+// checked first with transform_problem).
 Transform make_transform(const Mat4& matrix);
+
+// Empty when the affine `matrix` is usable; else what a user must be told, e.g. "expected a
+// non-singular transform ...". The linear part is divided by its largest entry before its
+// determinant is taken, so the test is relative to the scale (a uniform scale of 1e-100 is fine,
+// [1, 1, 1e-300] is singular) and cannot underflow (docs/SCENE_FORMAT.md "Limits").
+std::string transform_problem(const Mat4& matrix);
 
 Mat4 scale_matrix(const Vec3& s);
 // Rotation by `degrees` about `axis` (need not be unit, must be non-zero), counter-clockwise when

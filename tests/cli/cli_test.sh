@@ -57,6 +57,20 @@ case $name in
   malformed_json)
     printf '{\n  "camera": {\n    "fov": 40,,\n  }\n}\n' > "$dir/bad.json"
     expect_error 1 "bad.json:3" "invalid JSON" -- render "$dir/bad.json" -o "$dir/o.png" ;;
+  scene_not_a_file)
+    # /dev/zero never ends: refused before reading (issue 17); so is a directory.
+    expect_error 1 "/dev/zero: not a regular file" -- render /dev/zero -o "$dir/o.png"
+    mkdir "$dir/d.json"
+    expect_error 1 "d.json: not a regular file" -- render "$dir/d.json" -o "$dir/o.png" ;;
+  huge_string_value)
+    # A 10 MB string: quoted with at most 100 characters, in well under the 20 s it took.
+    scene; bad "s['shapes'][0]['type'] = 'x' * 10000000"
+    expect_error 1 "/shapes/0/type" "... (10000000 characters)" "valid shape types: sphere" -- render "$dir/bad.json" -o "$dir/o.png"
+    [ "$(wc -c < "$dir/out.txt")" -lt 400 ] || fail "error line longer than 400 bytes" ;;
+  deep_nesting)
+    # 10^5 levels of [[[...]]] at "lights" overflowed the stack (SIGSEGV).
+    scene; python3 -c "import sys; t=open('$dir/s.json').read().rstrip().rstrip('}'); open('$dir/bad.json','w').write(t + ', \"extra\": ' + '['*100000 + ']'*100000 + '}')"
+    expect_error 1 "bad.json:" "nested deeper than 256 levels" -- render "$dir/bad.json" -o "$dir/o.png" ;;
   unknown_key)
     scene; bad "s['lights'][0]['postion'] = s['lights'][0].pop('position')"
     expect_error 1 "bad.json" "/lights/0/postion" "did you mean 'position'" -- render "$dir/bad.json" -o "$dir/o.png" ;;

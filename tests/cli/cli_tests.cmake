@@ -1,4 +1,5 @@
 foreach(case unknown_integrator unknown_integrator_in_file missing_scene malformed_json unknown_key
+        scene_not_a_file huge_string_value deep_nesting
         non_finite_number negative_radius bad_cutoff unknown_material missing_mesh_file
         empty_scene wrong_length bad_output_format bad_setting settings_in_file_checked info
         threads_identical sigint_writes_partial_image path_interrupt_resume_identical

@@ -12,5 +12,6 @@ candela_add_test(environment_test ${CMAKE_CURRENT_LIST_DIR}/environment_test.cpp
 candela_add_test(texture_test
   ${CMAKE_CURRENT_LIST_DIR}/texture_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/texture_loader_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/texture_corruption_test.cpp
 )
 candela_add_test(camera_test ${CMAKE_CURRENT_LIST_DIR}/camera_test.cpp)

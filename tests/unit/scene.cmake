@@ -11,6 +11,7 @@ candela_add_test(scene_test
   ${CMAKE_CURRENT_LIST_DIR}/vdb_file_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_media_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_json_subsurface_test.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_limits_test.cpp
 )
 # vdb_file_test.cpp writes its VDB files with OpenVDB itself.
 target_link_libraries(scene_test PRIVATE OpenVDB::openvdb)

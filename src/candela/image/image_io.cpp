@@ -182,4 +182,14 @@ std::optional<Image> read_image_layer(const std::string& path, const std::string
   }
 }
 
+std::string first_non_finite_texel(const Image& image) {
+  for (std::size_t i = 0; i < image.rgb.size(); ++i) {
+    if (std::isfinite(image.rgb[i])) continue;
+    const std::size_t pixel = i / 3, width = static_cast<std::size_t>(image.width);
+    return fmt::format("texel ({}, {}) channel {} is {}", pixel % width, pixel / width, i % 3,
+                       image.rgb[i]);
+  }
+  return {};
+}
+
 }  // namespace candela

@@ -29,6 +29,11 @@ Image read_image(const std::string& path);
 // candela writes; an empty optional if the file is not an EXR or has no such layer.
 std::optional<Image> read_image_layer(const std::string& path, const std::string& layer);
 
+// "texel (x, y) channel c is nan" for the first texel (row 0 at the top, channel 0 = R) that is
+// NaN or infinite, else empty. Renders may hold such values, so the readers keep them; a texture
+// must not (scene_json_textures.cpp refuses it).
+std::string first_non_finite_texel(const Image& image);
+
 // sRGB transfer function (IEC 61966-2-1) and its inverse.
 double linear_to_srgb(double v);
 double srgb_to_linear(double v);

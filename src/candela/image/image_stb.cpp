@@ -102,9 +102,22 @@ Image decode_hdr(std::string_view bytes) {
   // stbi_loadf would also accept an 8-bit file and undo an assumed gamma of 2.2; refuse that.
   if (!stbi_is_hdr_from_memory(stb_bytes(bytes), length))
     throw std::runtime_error("not a Radiance HDR (RGBE) file");
+  // stb's RGBE reader takes bytes past the end as 0 and says nothing, so a truncated file would
+  // decode to black rows. Decode from a copy with 4 padding bytes (one flat RGBE pixel): if the
+  // decoder read into them, the pixel data ran past the end of the file.
+  constexpr int kPad = 4;
+  std::string padded(bytes);
+  padded.append(kPad, '\0');
+  stbi__context context;
+  stbi__start_mem(&context, stb_bytes(padded), length + kPad);
   int width = 0, height = 0, channels_in_file = 0;
   std::unique_ptr<float, StbiFree> pixels(
-      stbi_loadf_from_memory(stb_bytes(bytes), length, &width, &height, &channels_in_file, 3));
+      stbi__loadf_main(&context, &width, &height, &channels_in_file, 3));
+  const std::ptrdiff_t consumed = context.img_buffer - context.img_buffer_original;
+  if (pixels && consumed > length)
+    throw std::runtime_error(fmt::format(
+        "Radiance HDR pixel data truncated: the {} x {} image needs more than the file's {} bytes",
+        width, height, length));
   return to_image(pixels.get(), width, height, [](float v) { return v; });
 }
 

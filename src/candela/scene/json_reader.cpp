@@ -165,13 +165,12 @@ std::string found_text(const Json& value) {
   constexpr std::size_t kMax = 60;
   if (value.is_number_float() && !std::isfinite(value.get<double>()))
     return fmt::format("{}", value.get<double>());  // dump() would print null
-  if (value.is_string()) {  // quoted, escaped and cut before dumping megabytes
-    const std::string& s = value.get_ref<const std::string&>();
-    if (s.size() > kMax)
-      return fmt::format("\"{}...\" ({} characters)", limits::quote(s.substr(0, kMax - 10)),
-                         s.size());
-  }
-  std::string text = value.dump(-1, ' ', false, Json::error_handler_t::replace);
+  // A long string is cut before it is dumped (escaped), not after: a value may be megabytes.
+  const bool long_string = value.is_string() && value.get_ref<const std::string&>().size() > kMax;
+  std::string text =
+      long_string ? Json(value.get_ref<const std::string&>().substr(0, kMax))
+                        .dump(-1, ' ', false, Json::error_handler_t::replace)
+                  : value.dump(-1, ' ', false, Json::error_handler_t::replace);
   if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
   return text;
 }

@@ -40,6 +40,9 @@ int load_image(const Node& file, const std::string& path, const std::string& nam
   }
   if (image.width <= 0 || image.height <= 0)
     file.fail(fmt::format("texture image '{}' has no pixels", path));
+  // A NaN or infinite texel would put NaN in every pixel that sees it.
+  if (const std::string bad = first_non_finite_texel(image); !bad.empty())
+    file.fail(fmt::format("texture image '{}': {} (a texture must hold finite values)", path, bad));
   scene.texture_images.push_back(std::move(image));
   return static_cast<int>(scene.texture_images.size()) - 1;
 }

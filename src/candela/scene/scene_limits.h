@@ -27,6 +27,8 @@ inline constexpr std::size_t kMaxXmlDepth = 256;
 // A scene file (JSON, pbrt, XML) is read whole into memory; mesh, image and volume files are
 // read by their own readers and are not bound by this.
 inline constexpr std::uintmax_t kMaxSceneFileBytes = std::uintmax_t{256} << 20;  // 256 MiB
+// pbrt-v4 files hold their meshes inline (trianglemesh "point3 P" [...]), so they may be larger.
+inline constexpr std::uintmax_t kMaxPbrtFileBytes = std::uintmax_t{4} << 30;  // 4 GiB
 
 // Positions, sizes, radii, lens and film parameters, in scene units, before and after every
 // transform. Embree traces float rays: with |x| <= 1e15, products of two coordinates (1e30, as

@@ -9,10 +9,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "candela/core/error.h"
 #include "candela/scene/importers/gltf_parts.h"
+#include "candela/scene/scene_limits.h"
 #include "candela/scene/triangulate.h"
 
 namespace candela {
@@ -27,7 +32,27 @@ struct Walk {
   GltfScene& out;
   std::vector<int> material_cache;
   std::vector<bool> on_path;  // nodes on the way from the root: a cycle is an error
+  std::size_t depth = 0;      // length of that way: visit() recurses once per level
 };
+
+// Node hierarchies deeper than this are refused: visit() recurses once per level (real files,
+// skeletons included, nest a few dozen levels).
+constexpr std::size_t kMaxNodeDepth = 1024;
+
+// The JSON text of a .gltf file, or the JSON chunk of a .glb (glTF 2.0 section 4.4: a 12-byte
+// header, then chunk 0 = length, type "JSON", data), checked for its nesting depth before
+// tinygltf parses it: tinygltf copies "extras" and "extensions" into tinygltf::Value recursively.
+void check_gltf_json_depth(const std::string& path, bool binary) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  const std::string data = bytes.str();
+  if (!binary) return limits::check_json_depth(data, path);
+  if (data.size() < 20) return;  // tinygltf reports the short header
+  uint32_t length = 0;
+  std::memcpy(&length, data.data() + 12, sizeof length);
+  limits::check_json_depth(std::string_view(data).substr(20, length), path);
+}
 
 // A node's local transform (specification section 3.5.3 "Transformations"): `matrix`
 // (column-major) or T * R * S with the rotation a unit quaternion (x, y, z, w).
@@ -233,6 +258,9 @@ void visit(Walk& w, int index, const Mat4& parent) {
                                  w.model.nodes.size()));
   if (w.on_path[index])
     throw InputError(fmt::format("{}: /nodes/{} is its own ancestor (a cycle)", w.path, index));
+  if (++w.depth > kMaxNodeDepth)
+    throw InputError(fmt::format("{}: /nodes/{}: the node hierarchy is deeper than {} levels",
+                                 w.path, index, kMaxNodeDepth));
   w.on_path[index] = true;
   const tinygltf::Node& node = w.model.nodes[index];
   const Mat4 world = parent * local_matrix(node);
@@ -260,6 +288,7 @@ void visit(Walk& w, int index, const Mat4& parent) {
     add_light(w, light->second.Get("light").GetNumberAsInt(), world);
   for (const int child : node.children) visit(w, child, world);
   w.on_path[index] = false;
+  --w.depth;
 }
 
 }  // namespace
@@ -274,6 +303,7 @@ GltfScene read_gltf(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return std::tolower(c); });
+  check_gltf_json_depth(path, ext == ".glb");
   const bool ok = ext == ".glb" ? loader.LoadBinaryFromFile(&model, &error, &warning, path)
                                 : loader.LoadASCIIFromFile(&model, &error, &warning, path);
   if (!ok) {
@@ -294,7 +324,7 @@ GltfScene read_gltf(const std::string& path) {
   const int scene = model.defaultScene >= 0 ? model.defaultScene : 0;
   if (scene >= static_cast<int>(model.scenes.size()))
     throw InputError(fmt::format("{}: the default scene {} does not exist", path, scene));
-  Walk walk{model, path, out, {}, std::vector<bool>(model.nodes.size(), false)};
+  Walk walk{model, path, out, {}, std::vector<bool>(model.nodes.size(), false), 0};
   for (const int root : model.scenes[scene].nodes) visit(walk, root, Mat4(1.0));
   return out;
 }

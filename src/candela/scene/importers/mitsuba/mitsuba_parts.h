@@ -50,6 +50,8 @@ class Context {
 
   // The children of <scene> with every <include> replaced by the included file's children.
   std::vector<pugi::xml_node> scene_children(pugi::xml_node scene);
+  // Throws (fail) when elements under `root` nest deeper than limits::kMaxXmlDepth.
+  void check_depth(pugi::xml_node root) const;
 
   std::string absolute_path(pugi::xml_node node, const std::string& file) const;
 

@@ -10,6 +10,7 @@
 #include "candela/core/error.h"
 #include "candela/scene/importers/mitsuba/mitsuba_parts.h"
 #include "candela/scene/scene_json.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela::mitsuba {
 
@@ -47,6 +48,7 @@ const XmlFile& Context::load(const std::string& path, const XmlFile* from, pugi:
   const pugi::xml_node root = file->document.document_element();
   XmlFile& kept = *file;
   files_.push_back(std::move(file));
+  check_depth(root);
   if (std::string(root.name()) != "scene")
     fail(root, fmt::format("expected a <scene> root element, found <{}>", root.name()));
   const pugi::xml_attribute version = root.attribute("version");
@@ -144,6 +146,30 @@ std::string Context::absolute_path(pugi::xml_node node, const std::string& file)
   if (p.is_absolute()) return p.lexically_normal().string();
   const fs::path folder = fs::absolute(fs::path(file_of(node).path)).parent_path();
   return (folder / p).lexically_normal().string();
+}
+
+// pugixml parses without recursion, but the importer's walks (nested <bsdf>s, <transform>s)
+// recurse once per level: refuse a document nested deeper than limits::kMaxXmlDepth, walking it
+// without recursion (first child, next sibling, parent).
+void Context::check_depth(pugi::xml_node root) const {
+  std::size_t depth = 1;
+  pugi::xml_node n = root;
+  while (n) {
+    if (pugi::xml_node child = n.first_child()) {
+      n = child;
+      if (++depth > limits::kMaxXmlDepth)
+        fail(n, fmt::format("elements nested deeper than {} levels (docs/SCENE_FORMAT.md "
+                            "\"Limits\")",
+                            limits::kMaxXmlDepth));
+      continue;
+    }
+    while (n && n != root && !n.next_sibling()) {
+      n = n.parent();
+      --depth;
+    }
+    if (!n || n == root) break;
+    n = n.next_sibling();
+  }
 }
 
 std::vector<pugi::xml_node> Context::scene_children(pugi::xml_node scene) {

@@ -4,10 +4,13 @@
 #include <sstream>
 
 #include "candela/core/error.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela::pbrt {
 
 Tokenizer::Tokenizer(std::string path, const std::string& from) : path_(std::move(path)) {
+  // Before reading: /dev/zero or a FIFO would never end.
+  limits::check_input_file(path_, "pbrt file", limits::kMaxPbrtFileBytes);
   std::ifstream in(path_, std::ios::binary);
   if (!in) throw InputError(from + "cannot open '" + path_ + "'");
   std::ostringstream ss;

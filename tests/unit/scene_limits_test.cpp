@@ -5,6 +5,7 @@
 #include <cmath>
 #include <string>
 
+#include "candela/scene/load_scene.h"
 #include "candela/scene/scene_limits.h"
 #include "scene_test_util.h"
 
@@ -144,6 +145,58 @@ TEST(SceneLimits, EmissionIntensityAndAlbedoCannotOverflowAFloatFilm) {
   EXPECT_TRUE(contains(warnings_of(with("/materials/white/albedo", "[2, 0.5, 0.5]")), "above 1"));
   EXPECT_NO_THROW(load(with("/lights", R"([{"type": "point", "position": [0, 3, 3],
                                            "intensity": 1e6, "attenuation": [1e-6, 0, 0]}])")));
+}
+
+std::string load_error(const std::string& path) {
+  try {
+    load_scene(path);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError loading " << path;
+  return "";
+}
+
+TEST(SceneLimits, ImportersLimitNestingToo) {
+  TempDir dir;
+  // Mitsuba XML: pugixml parses 10^5 nested elements without recursion; the importer's walk
+  // (nested <bsdf>s) would recurse, so the depth is checked first.
+  std::string xml = "<scene version=\"3.0.0\">\n";
+  for (int i = 0; i < 100000; ++i) xml += "<bsdf type=\"twosided\">";
+  for (int i = 0; i < 100000; ++i) xml += "</bsdf>";
+  xml += "\n</scene>\n";
+  EXPECT_TRUE(contains(load_error(dir.write("deep.xml", xml)),
+                       "elements nested deeper than 256 levels"));
+  // glTF: "extras" nested 10^5 deep (tinygltf copies them recursively), and a chain of nodes
+  // 2000 deep (the node walk recurses).
+  const std::string head = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], )";
+  dir.write("deep.gltf", head + R"("nodes": [{}], "extras": )" + std::string(100000, '[') +
+                             std::string(100000, ']') + "}");
+  std::string nodes;
+  for (int i = 0; i < 2000; ++i)
+    nodes += (i ? "," : "") + (i + 1 < 2000 ? "{\"children\": [" + std::to_string(i + 1) + "]}"
+                                            : std::string("{}"));
+  dir.write("chain.gltf", head + R"("nodes": [)" + nodes + "]}");
+  const auto gltf_scene = [&](const std::string& file) {
+    return with("/shapes/-", R"({"type": "gltf", "file": ")" + file + R"("})");
+  };
+  const std::string scene_path = (dir.path() / "s.json").string();
+  const std::string deep = error_of(gltf_scene("deep.gltf"), scene_path);
+  EXPECT_TRUE(contains(deep, "/shapes/1/file: "));
+  EXPECT_TRUE(contains(deep, "deep.gltf:1:"));
+  EXPECT_TRUE(contains(deep, "nested deeper than 256 levels"));
+  EXPECT_TRUE(contains(error_of(gltf_scene("chain.gltf"), scene_path),
+                       "the node hierarchy is deeper than 1024 levels"));
+}
+
+TEST(SceneLimits, MeshFileVerticesAreCheckedAfterTheTransform) {
+  TempDir dir;
+  dir.write("big.obj", "v 0 0 0\nv 1e14 0 0\nv 0 1e14 0\nf 1 2 3\n");
+  const J scene = with("/shapes/-", R"({"type": "obj", "file": "big.obj", "material": "white",
+                                        "transform": {"scale": 100}})");
+  EXPECT_TRUE(contains(error_of(scene, (dir.path() / "s.json").string()),
+                       "s.json: /shapes/1: vertex 1 of its mesh file is at [1e+16, 0, 0] after "
+                       "the shape's transform"));
 }
 
 }  // namespace

@@ -85,8 +85,9 @@ TEST(SceneLimits, PositionsAndSizesAreRepresentable) {
                        "scene.json: /camera/lens_radius: expected a lens radius <= 1e+15"));
   J ortho = with("/camera/type", "\"orthographic\"", without("/camera/fov"));
   ortho["camera"]["height"] = 1e308;
-  EXPECT_TRUE(contains(error_of(ortho), "scene.json: /camera/height: expected an orthographic "
-                                        "height <= 1e+15"));
+  EXPECT_TRUE(contains(error_of(ortho),
+                       "scene.json: /camera/height: expected an orthographic "
+                       "height <= 1e+15"));
   EXPECT_TRUE(contains(error_of(with("/shapes/0/radius", "1e200")),
                        "scene.json: /shapes/0/radius: expected a radius"));
   EXPECT_TRUE(contains(error_of(with("/shapes/0/center", "[1e15, 0, 0]")),
@@ -95,14 +96,17 @@ TEST(SceneLimits, PositionsAndSizesAreRepresentable) {
   const J mesh = with("/shapes/-", R"({"type": "mesh", "material": "white",
       "positions": [[0, 0, 0], [1e15, 0, 0], [0, 1e15, 0]], "indices": [[0, 1, 2]],
       "transform": {"scale": 1e5}})");
-  EXPECT_TRUE(contains(error_of(mesh), "scene.json: /shapes/1: vertex 1 is at [1e+20, 0, 0] "
-                                       "after the shape's transform"));
+  EXPECT_TRUE(contains(error_of(mesh),
+                       "scene.json: /shapes/1: vertex 1 is at [1e+20, 0, 0] "
+                       "after the shape's transform"));
   EXPECT_TRUE(contains(error_of(with("/shapes/0/transform", R"({"translate": [2e15, 0, 0]})")),
                        "scene.json: /shapes/0/transform: expected a translation within"));
   // A light's position, and a physically large but valid scene (1e12 units) still loads.
-  EXPECT_TRUE(contains(error_of(with("/lights", R"([{"type": "point", "position": [0, 0, 1e16]}])")),
-                       "scene.json: /lights/0/position: expected a position"));
-  EXPECT_NO_THROW(load(with("/shapes/0/transform", R"({"scale": 1e12, "translate": [1e12, 0, 0]})")));
+  EXPECT_TRUE(
+      contains(error_of(with("/lights", R"([{"type": "point", "position": [0, 0, 1e16]}])")),
+               "scene.json: /lights/0/position: expected a position"));
+  EXPECT_NO_THROW(
+      load(with("/shapes/0/transform", R"({"scale": 1e12, "translate": [1e12, 0, 0]})")));
 }
 
 TEST(SceneLimits, TransformsAreCheckedRelativeToTheirScale) {
@@ -113,20 +117,23 @@ TEST(SceneLimits, TransformsAreCheckedRelativeToTheirScale) {
   const J flat = with("/shapes/-", R"({"type": "quad", "material": "white",
       "vertices": [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]],
       "transform": {"scale": [1, 1, 1e-300]}})");
-  EXPECT_TRUE(contains(error_of(flat), "scene.json: /shapes/1/transform: expected a non-singular "
-                                       "transform"));
+  EXPECT_TRUE(contains(error_of(flat),
+                       "scene.json: /shapes/1/transform: expected a non-singular "
+                       "transform"));
   // A small uniform scale is a valid similarity (the test is relative, not det != 0).
   EXPECT_NO_THROW(load(with("/shapes/0/transform", R"({"scale": 1e-10})")));
-  EXPECT_TRUE(contains(
-      error_of(with("/shapes/0/transform",
-                    R"({"matrix": [[1e-300, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})")),
-      "/shapes/0/transform/matrix: expected an invertible matrix"));
+  EXPECT_TRUE(
+      contains(error_of(with(
+                   "/shapes/0/transform",
+                   R"({"matrix": [[1e-300, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]})")),
+               "/shapes/0/transform/matrix: expected an invertible matrix"));
 }
 
 TEST(SceneLimits, EmissionIntensityAndAlbedoCannotOverflowAFloatFilm) {
   J lamp = with("/materials/lamp", R"({"type": "diffuse", "albedo": 0, "emission": 1e308})");
-  EXPECT_TRUE(contains(error_of(lamp), "scene.json: /materials/lamp/emission: expected an emitted "
-                                       "radiance with every component <= 1e+20"));
+  EXPECT_TRUE(contains(error_of(lamp),
+                       "scene.json: /materials/lamp/emission: expected an emitted "
+                       "radiance with every component <= 1e+20"));
   EXPECT_TRUE(contains(error_of(with("/lights", R"([{"type": "environment", "radiance": 1e308}])")),
                        "scene.json: /lights/0/radiance: expected a radiance"));
   EXPECT_TRUE(contains(error_of(with("/materials/white/albedo", "[1e12, 0.5, 0.5]")),
@@ -137,7 +144,8 @@ TEST(SceneLimits, EmissionIntensityAndAlbedoCannotOverflowAFloatFilm) {
   for (const char* abc : {"[1e-300, 0, 0]", "[0, 0, 1e-300]"})
     EXPECT_TRUE(contains(
         error_of(with("/lights", std::string(R"([{"type": "point", "position": [0, 3, 3],
-                                                   "attenuation": )") + abc + "}]")),
+                                                   "attenuation": )") +
+                                     abc + "}]")),
         "scene.json: /lights/0/attenuation: expected [a, b, c] with intensity / (a + b + c) <= "
         "1e+20"))
         << abc;
@@ -165,8 +173,8 @@ TEST(SceneLimits, ImportersLimitNestingToo) {
   for (int i = 0; i < 100000; ++i) xml += "<bsdf type=\"twosided\">";
   for (int i = 0; i < 100000; ++i) xml += "</bsdf>";
   xml += "\n</scene>\n";
-  EXPECT_TRUE(contains(load_error(dir.write("deep.xml", xml)),
-                       "elements nested deeper than 256 levels"));
+  EXPECT_TRUE(
+      contains(load_error(dir.write("deep.xml", xml)), "elements nested deeper than 256 levels"));
   // glTF: "extras" nested 10^5 deep (tinygltf copies them recursively), and a chain of nodes
   // 2000 deep (the node walk recurses).
   const std::string head = R"({"asset": {"version": "2.0"}, "scenes": [{"nodes": [0]}], )";
@@ -174,8 +182,8 @@ TEST(SceneLimits, ImportersLimitNestingToo) {
                              std::string(100000, ']') + "}");
   std::string nodes;
   for (int i = 0; i < 2000; ++i)
-    nodes += (i ? "," : "") + (i + 1 < 2000 ? "{\"children\": [" + std::to_string(i + 1) + "]}"
-                                            : std::string("{}"));
+    nodes += (i ? "," : "") +
+             (i + 1 < 2000 ? "{\"children\": [" + std::to_string(i + 1) + "]}" : std::string("{}"));
   dir.write("chain.gltf", head + R"("nodes": [)" + nodes + "]}");
   const auto gltf_scene = [&](const std::string& file) {
     return with("/shapes/-", R"({"type": "gltf", "file": ")" + file + R"("})");

@@ -31,21 +31,22 @@ void write_bytes(const std::filesystem::path& p, const std::string& bytes) {
 Image test_image() {
   Image image(16, 16);
   for (int y = 0; y < 16; ++y)
-    for (int x = 0; x < 16; ++x) image.set(x, y, Color(x / 16.0, y / 16.0, ((x * 7 + y) % 5) / 5.0));
+    for (int x = 0; x < 16; ++x)
+      image.set(x, y, Color(x / 16.0, y / 16.0, ((x * 7 + y) % 5) / 5.0));
   return image;
 }
 
 TEST(TextureCorruption, NonFiniteTexelIsRefusedWithItsPosition) {
   TempDir dir;
-  for (const float bad : {std::numeric_limits<float>::quiet_NaN(),
-                          std::numeric_limits<float>::infinity()}) {
+  for (const float bad :
+       {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()}) {
     Image image = test_image();
     image.rgb[3 * (2 * 16 + 5) + 1] = bad;  // texel (5, 2), channel 1 (G)
     write_image((dir.path() / "t.pfm").string(), image);
     const std::string e = error_of(with_texture("t.pfm"), (dir.path() / "s.json").string());
     EXPECT_TRUE(contains(e, "/materials/white/albedo/file: texture image"));
-    EXPECT_TRUE(contains(e, std::string("texel (5, 2) channel 1 is ") +
-                                (std::isnan(bad) ? "nan" : "inf")));
+    EXPECT_TRUE(
+        contains(e, std::string("texel (5, 2) channel 1 is ") + (std::isnan(bad) ? "nan" : "inf")));
   }
 }
 
@@ -73,10 +74,11 @@ TEST(TextureCorruption, TruncatedFilesOfEveryFormatAreRefused) {
 
 TEST(TextureCorruption, TextureScaleAndReflectanceImageAreBounded) {
   // An image texture with scale 1e30 gave NaN in whitted (issue 17): the scale is <= 1e20.
-  const J scale = with("/materials/white/albedo",
-                       R"({"type": "checker", "even": 1, "odd": 0, "scale": 1e30})");
-  EXPECT_TRUE(contains(error_of(scale), "scene.json: /materials/white/albedo/scale: expected a "
-                                        "texture scale <= 1e+20"));
+  const J scale =
+      with("/materials/white/albedo", R"({"type": "checker", "even": 1, "odd": 0, "scale": 1e30})");
+  EXPECT_TRUE(contains(error_of(scale),
+                       "scene.json: /materials/white/albedo/scale: expected a "
+                       "texture scale <= 1e+20"));
   TempDir dir;
   Image image = test_image();
   image.rgb[0] = 1e12f;

@@ -155,8 +155,7 @@ std::string located(const FileContext& context, std::string_view pointer,
                     std::string_view message) {
   // One line, bounded: a key may hold a NUL or a newline, a value may be megabytes long (the
   // parts that quote values cut them to limits::kMaxQuotedChars; this is the backstop).
-  constexpr std::size_t kMaxMessage = 2000;
-  const std::string text(message.substr(0, kMaxMessage));
+  const std::string text = limits::one_line(message);
   if (pointer.empty()) return fmt::format("{}: {}", context.file, text);
   return fmt::format("{}: {}: {}", context.file, limits::quote(pointer), text);
 }
@@ -167,10 +166,9 @@ std::string found_text(const Json& value) {
     return fmt::format("{}", value.get<double>());  // dump() would print null
   // A long string is cut before it is dumped (escaped), not after: a value may be megabytes.
   const bool long_string = value.is_string() && value.get_ref<const std::string&>().size() > kMax;
-  std::string text =
-      long_string ? Json(value.get_ref<const std::string&>().substr(0, kMax))
-                        .dump(-1, ' ', false, Json::error_handler_t::replace)
-                  : value.dump(-1, ' ', false, Json::error_handler_t::replace);
+  std::string text = long_string ? Json(value.get_ref<const std::string&>().substr(0, kMax))
+                                       .dump(-1, ' ', false, Json::error_handler_t::replace)
+                                 : value.dump(-1, ' ', false, Json::error_handler_t::replace);
   if (text.size() > kMax) text = text.substr(0, kMax - 3) + "...";
   return text;
 }
@@ -400,8 +398,7 @@ std::string Node::choice(const std::vector<std::string>& choices, std::string_vi
   const std::string s = json().get<std::string>();
   if (std::find(choices.begin(), choices.end(), s) == choices.end())
     fail(fmt::format("unknown {} '{}'; {}valid {}s: {}", noun, limits::quote(s),
-                     did_you_mean(s, choices), noun,
-                     join(choices)));
+                     did_you_mean(s, choices), noun, join(choices)));
   return s;
 }
 

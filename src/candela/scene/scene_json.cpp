@@ -171,8 +171,7 @@ Scene load_scene_from_string(const std::string& json_text, const std::string& pa
   return load_scene_document(scene_json::parse_json(json_text, path), path, nullptr);
 }
 
-Scene load_scene_document(const Json& document, const std::string& path,
-                          const MeshTable* meshes) {
+Scene load_scene_document(const Json& document, const std::string& path, const MeshTable* meshes) {
   scene_json::FileContext context;
   context.file = path;
   context.folder = std::filesystem::absolute(std::filesystem::path(path)).parent_path();
@@ -181,8 +180,8 @@ Scene load_scene_document(const Json& document, const std::string& path,
   context.gltf_camera = &gltf_camera;
   const Node root(document, "", context);
   if (!document.is_object()) root.fail_expected("a JSON object at the top level");
-  root.check_keys({"camera", "render", "ambient", "fog", "materials", "lights", "objects",
-                   "shapes", "media", "medium"});
+  root.check_keys({"camera", "render", "ambient", "fog", "materials", "lights", "objects", "shapes",
+                   "media", "medium"});
 
   Scene scene;
   scene.path = path;

@@ -18,9 +18,10 @@ bool representable_point(const Vec3& p) {
   return true;
 }
 
-std::string quote(std::string_view text) {
+namespace {
+std::string escaped(std::string_view text, std::size_t max_chars) {
   std::string out;
-  const std::size_t shown = std::min(text.size(), kMaxQuotedChars);
+  const std::size_t shown = std::min(text.size(), max_chars);
   for (std::size_t i = 0; i < shown; ++i) {
     const auto c = static_cast<unsigned char>(text[i]);
     if (c == '\n')
@@ -36,6 +37,15 @@ std::string quote(std::string_view text) {
   }
   if (shown < text.size()) out += fmt::format("... ({} characters)", text.size());
   return out;
+}
+}  // namespace
+
+std::string quote(std::string_view text) {
+  return escaped(text, kMaxQuotedChars);
+}
+
+std::string one_line(std::string_view message, std::size_t max_chars) {
+  return escaped(message, max_chars);
 }
 
 void check_json_depth(std::string_view text, const std::string& file, std::size_t max_depth) {
@@ -76,14 +86,16 @@ void check_input_file(const std::string& path, std::string_view what, std::uintm
   const auto status = std::filesystem::status(path, ec);
   if (!std::filesystem::exists(status)) return;  // the reader says "cannot open"
   if (!std::filesystem::is_regular_file(status))
-    throw InputError(fmt::format("{}: not a regular file (a {} must be a file, not a device, "
-                                 "pipe or directory)",
-                                 path, what));
+    throw InputError(
+        fmt::format("{}: not a regular file (a {} must be a file, not a device, "
+                    "pipe or directory)",
+                    path, what));
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (!ec && size > max_bytes)
-    throw InputError(fmt::format("{}: {} of {} bytes is larger than the limit of {} MiB "
-                                 "(docs/SCENE_FORMAT.md \"Limits\"; meshes belong in mesh files)",
-                                 path, what, size, max_bytes >> 20));
+    throw InputError(
+        fmt::format("{}: {} of {} bytes is larger than the limit of {} MiB "
+                    "(docs/SCENE_FORMAT.md \"Limits\"; meshes belong in mesh files)",
+                    path, what, size, max_bytes >> 20));
 }
 
 }  // namespace candela::limits

@@ -59,6 +59,10 @@ bool representable_point(const Vec3& p);
 // and cut to kMaxQuotedChars characters with "... (N characters)" after it.
 std::string quote(std::string_view text);
 
+// A whole message made one bounded line: control characters escaped as in quote(), cut to
+// `max_chars` (the backstop for messages that quote a value without quote()).
+std::string one_line(std::string_view message, std::size_t max_chars = 2000);
+
 // Throws InputError "FILE:LINE:COLUMN: JSON nested deeper than 256 levels ..." when the text of a
 // JSON document nests objects/arrays deeper than max_depth (brackets inside strings ignored).
 void check_json_depth(std::string_view text, const std::string& file,

@@ -120,10 +120,11 @@ void check_local_light(const Scene& scene, const std::string& where, const L& li
   const Vec3& abc = light.attenuation;
   const double largest = std::max(max_component(light.intensity), max_component(light.specular));
   if (!(largest / (abc.x + abc.y + abc.z) <= kMaxRadiance))
-    fail(scene, where + "/attenuation",
-         fmt::format("expected [a, b, c] with intensity / (a + b + c) <= {:g} (the intensity at "
-                     "distance 1 under f(d) = 1/(a + b d + c d^2)) {}, found {} with intensity {:g}",
-                     kMaxRadiance, kLimits, vec_text(abc), largest));
+    fail(
+        scene, where + "/attenuation",
+        fmt::format("expected [a, b, c] with intensity / (a + b + c) <= {:g} (the intensity at "
+                    "distance 1 under f(d) = 1/(a + b d + c d^2)) {}, found {} with intensity {:g}",
+                    kMaxRadiance, kLimits, vec_text(abc), largest));
 }
 
 template <class L>

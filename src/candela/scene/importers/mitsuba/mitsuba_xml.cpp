@@ -86,7 +86,7 @@ std::string Context::where(pugi::xml_node node) const {
 }
 
 void Context::fail(pugi::xml_node node, const std::string& what) const {
-  throw InputError(where(node) + what);
+  throw InputError(where(node) + limits::one_line(what));  // an attribute may be megabytes
 }
 
 void Context::note(pugi::xml_node node, const std::string& what) {

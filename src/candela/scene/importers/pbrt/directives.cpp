@@ -8,6 +8,7 @@
 #include "candela/core/error.h"
 #include "candela/scene/importers/pbrt/context.h"
 #include "candela/scene/importers/pbrt/transforms.h"
+#include "candela/scene/scene_limits.h"
 #include "candela/scene/transform.h"
 
 namespace candela::pbrt {
@@ -23,7 +24,7 @@ double number(Context& ctx, const std::string& directive) {
                      ": expected a number, found the end of the file");
   if (t->quoted || t->text == "[" || t->text == "]")
     throw InputError(ctx.tokens.where(*t) + ": " + directive + ": expected a number, found '" +
-                     t->text + "'");
+                     limits::quote(t->text) + "'");
   try {
     size_t used = 0;
     const double v = std::stod(t->text, &used);
@@ -31,7 +32,7 @@ double number(Context& ctx, const std::string& directive) {
   } catch (const std::exception&) {
   }
   throw InputError(ctx.tokens.where(*t) + ": " + directive + ": expected a number, found '" +
-                   t->text + "'");
+                   limits::quote(t->text) + "'");
 }
 
 // n numbers, optionally inside [ ] (Transform and ConcatTransform are written with brackets).
@@ -271,7 +272,8 @@ void handle(Context& ctx, const Token& tok) {
     }
     ctx.note(where, d + " \"" + arg + "\"", "ignored");
   } else {
-    throw InputError(where + ": unknown directive '" + d + "'; known: " + directive_list());
+    throw InputError(where + ": unknown directive '" + limits::quote(d) +
+                     "'; known: " + directive_list());
   }
 }
 
@@ -291,7 +293,8 @@ void parse_file(Context& ctx) {
   while (std::optional<Token> tok = ctx.tokens.next()) {
     if (tok->quoted || tok->text == "[" || tok->text == "]")
       throw InputError(ctx.tokens.where(*tok) + ": expected a directive, found " +
-                       (tok->quoted ? "\"" + tok->text + "\"" : "'" + tok->text + "'") +
+                       (tok->quoted ? "\"" + limits::quote(tok->text) + "\""
+                                    : "'" + limits::quote(tok->text) + "'") +
                        (tok->text == "]" ? " (unbalanced ']')" : ""));
     handle(ctx, *tok);
   }

@@ -157,7 +157,7 @@ std::string located(const FileContext& context, std::string_view pointer,
   // parts that quote values cut them to limits::kMaxQuotedChars; this is the backstop).
   const std::string text = limits::one_line(message);
   if (pointer.empty()) return fmt::format("{}: {}", context.file, text);
-  return fmt::format("{}: {}: {}", context.file, limits::quote(pointer), text);
+  return fmt::format("{}: {}: {}", context.file, limits::one_line(pointer, 200), text);
 }
 
 std::string found_text(const Json& value) {

@@ -8,11 +8,13 @@
 #include <vector>
 
 #include "candela/gl/viewer/viewer.h"
+#include "candela/job/render_job.h"
 #include "candela/scene/scene.h"
 
 namespace candela::cli {
 
 struct RenderOptions {
+  std::string program = "candela";  // argv[0], for the resume hint
   std::string scene;
   std::string output;
   std::optional<std::string> integrator;
@@ -36,6 +38,24 @@ struct RenderOptions {
 
 // --resolution W,H: sets the camera's image size (each 1 to 65536), else an InputError.
 void apply_resolution(Scene& scene, const std::vector<int>& resolution);
+
+// --time: a positive finite number of seconds (NaN, inf, 0 and negatives are refused).
+CLI::Validator time_budget_validator();
+
+// `candela render` after the render: writing the image (or a rescue copy), the checkpoint and
+// the resume hint (render_output.cpp).
+std::string resume_command(const RenderOptions& options, const std::string& output,
+                           const std::string& checkpoint);
+std::string shell_quote(const std::string& arg);
+// Throws InputError if `output` (given by `flag`) is the same file as the scene, the checkpoint
+// to resume or a file the scene reads (std::filesystem::equivalent: links and ./ included).
+void check_not_an_input(const std::string& flag, const std::string& output, const Scene& scene,
+                        const RenderOptions& o);
+// Writes the image (else a rescue copy ./candela-rescue-STEM.exr), the checkpoint of an
+// unfinished render (else ./candela-rescue-STEM.ckpt) with the command that continues it, and
+// reports the failures; returns the exit status (0, 1 on any failure, 130 interrupted).
+int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::string& output,
+                         RenderResult& result);
 
 void add_render_command(CLI::App& app, RenderOptions& options);
 int run_render(const RenderOptions& options);
@@ -61,6 +81,8 @@ Scene with_integrator(const Scene& base, const std::string& name);
 // The scene of `compare`, with --spp, --time, --set and --resolution applied.
 Scene load_for_compare(const std::string& path, const CompareOptions& options);
 void add_compare_command(CLI::App& app, CompareOptions& options);
+// -i values split at commas; an empty name (",,," or "path,") is an InputError.
+std::vector<std::string> integrator_list(const std::vector<std::string>& given);
 // Exit status 0 if every pair agrees, 2 if some pair differs.
 int run_compare(const CompareOptions& options);
 

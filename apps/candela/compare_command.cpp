@@ -26,14 +26,14 @@ void add_compare_command(CLI::App& app, CompareOptions& o) {
   CLI::App* cmd = app.add_subcommand(
       "compare", "render a scene with several integrators and compare the images");
   cmd->add_option("scene", o.scene, "scene file")->required();
+  // Split by run_compare (integrator_list), not by CLI11: an empty name is an error there.
   cmd->add_option("-i,--integrators", o.integrators,
                   "integrators, comma-separated (at least 2, or 1 with --against)")
-      ->delimiter(',')
       ->required();
   cmd->add_option("--spp", o.spp, "samples per pixel for every integrator")
       ->check(CLI::PositiveNumber);
   cmd->add_option("--time", o.time_s, "time budget per integrator in seconds")
-      ->check(CLI::PositiveNumber);
+      ->check(time_budget_validator());
   cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE");
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)");
   cmd->add_option("-o,--output-dir", o.output_dir,
@@ -152,6 +152,23 @@ Scene load_for_compare(const std::string& path, const CompareOptions& o) {
 
 namespace {
 
+// -o: the folder for the difference images, created if missing. An existing file is refused
+// (compare writes several images: -o names a folder, unlike render's -o).
+std::filesystem::path output_folder(const std::string& given) {
+  namespace fs = std::filesystem;
+  const fs::path dir = given.empty() ? "." : given;
+  std::error_code ec;
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw InputError(fmt::format(
+        "compare: -o '{}' is a file; -o names the folder for the difference images",
+        given.substr(0, 100)));
+  fs::create_directories(dir, ec);
+  if (ec)
+    throw InputError(
+        fmt::format("compare: cannot create the folder '{}': {}", given.substr(0, 100), ec.message()));
+  return dir;
+}
+
 // --against: every integrator renders both scenes; the report compares each integrator's two
 // images (labels INTEGRATOR.STEM).
 int compare_two_scenes(const CompareOptions& o) {
@@ -173,8 +190,7 @@ int compare_two_scenes(const CompareOptions& o) {
     }
     pairs.emplace_back(scenes.size() - 2, scenes.size() - 1);
   }
-  const std::filesystem::path dir = o.output_dir.empty() ? "." : o.output_dir;
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = output_folder(o.output_dir);
   ThreadLimit limit(o.threads);
   const bool all_agree =
       report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, "", pairs);
@@ -187,7 +203,28 @@ int compare_two_scenes(const CompareOptions& o) {
 
 }  // namespace
 
-int run_compare(const CompareOptions& o) {
+std::vector<std::string> integrator_list(const std::vector<std::string>& given) {
+  std::vector<std::string> names;
+  for (const std::string& list : given) {
+    size_t begin = 0;
+    for (;;) {
+      const size_t end = std::min(list.find(',', begin), list.size());
+      if (end == begin)
+        throw InputError(fmt::format(
+            "compare: -i '{}': an empty integrator name (at character {}); expected names "
+            "separated by commas, e.g. -i path,photon",
+            list.substr(0, 100), begin + 1));
+      names.push_back(list.substr(begin, end - begin));
+      if (end == list.size()) break;
+      begin = end + 1;
+    }
+  }
+  return names;
+}
+
+int run_compare(const CompareOptions& given) {
+  CompareOptions o = given;
+  o.integrators = integrator_list(given.integrators);
   set_log_level(LogLevel::kWarning);
   if (!o.reference.empty() && !o.against.empty())
     throw InputError("compare: --reference and --against cannot be combined");
@@ -221,8 +258,7 @@ int run_compare(const CompareOptions& o) {
           "({}); -i gave {}",
           fmt::join(supporting, ", "), fmt::join(o.integrators, ", ")));
   }
-  const std::filesystem::path dir = o.output_dir.empty() ? "." : o.output_dir;
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = output_folder(o.output_dir);
   ThreadLimit limit(o.threads);
   bool all_agree = true;
   if (o.lpe.empty()) {

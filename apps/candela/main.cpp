@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 #include <CLI/CLI.hpp>
 
+#include <csignal>
 #include <cstdio>
 
 #include "candela/core/error.h"
@@ -9,12 +10,15 @@
 #include "commands.h"
 
 int main(int argc, char** argv) {
+  // A file over `ulimit -f` is a write error that candela reports (and rescues), not a kill.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{
       fmt::format("candela: a renderer in which one scene renders with every classic "
                   "lighting algorithm.\nIntegrators: {}",
                   candela::known_integrator_names())};
   app.require_subcommand(1);
   candela::cli::RenderOptions render;
+  if (argc > 0) render.program = argv[0];
   candela::cli::InfoOptions info;
   candela::cli::add_render_command(app, render);
   candela::cli::add_info_command(app, info);

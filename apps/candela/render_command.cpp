@@ -24,7 +24,8 @@ namespace candela::cli {
 namespace {
 
 // The render in progress, for the SIGINT handler: it only sets an atomic flag, so the render
-// stops at the next tile and the image so far is written. A second Ctrl-C exits at once.
+// stops at the next tile, or a phase before the passes at its next chunk (within a second:
+// core/render_control.h), and the image so far is written. A second Ctrl-C exits at once.
 RenderControl* g_active_control = nullptr;
 
 extern "C" void on_sigint(int) {
@@ -40,7 +41,9 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
   cmd->add_option("-o,--output", o.output, "output image: .exr, .pfm or .png (default: SCENE.png)");
   cmd->add_option("-i,--integrator", o.integrator, "integrator (overrides render.integrator)");
   cmd->add_option("--spp", o.spp, "samples per pixel")->check(CLI::PositiveNumber);
-  cmd->add_option("--time", o.time_s, "time budget in seconds")->check(CLI::PositiveNumber);
+  cmd->add_option("--time", o.time_s,
+                  "time budget in seconds, preparation (photons, form factors) included")
+      ->check(time_budget_validator());
   cmd->add_option("--max-depth", o.max_depth, "maximum path depth")->check(CLI::Range(-1, 1 << 20));
   cmd->add_option("--seed", o.seed, "random seed");
   cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE, e.g. local.shadows=true");
@@ -144,6 +147,9 @@ int run_render(const RenderOptions& o) {
   const std::string output =
       o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
   check_output_path(output);
+  check_not_an_input("-o", output, scene, o);
+  if (!o.radiosity_export.empty()) check_not_an_input("--radiosity-export", o.radiosity_export, scene, o);
+  if (!o.ray_tree_json.empty()) check_not_an_input("--ray-tree-json", o.ray_tree_json, scene, o);
 
   ThreadLimit thread_limit(o.threads);
   RenderControl control;
@@ -167,22 +173,7 @@ int run_render(const RenderOptions& o) {
   g_active_control = nullptr;
   std::signal(SIGINT, SIG_DFL);
 
-  WriteOptions wo;
-  wo.exposure = o.exposure;
-  wo.srgb = !result.display_referred;
-  write_image(output, result.film->resolve(), wo,
-              image_format_for_writing(output) == ImageFormat::kExr ? result.film->aov_layers()
-                                                                    : std::vector<ImageLayer>{});
-  const std::string checkpoint = output + ".ckpt";
-  if (!result.complete && !find_integrator(result.integrator).resumable) {
-    log_info("no checkpoint: '{}' cannot resume; the image so far is in '{}'", result.integrator,
-             output);
-  } else if (!result.complete) {
-    write_checkpoint(checkpoint, scene, result.spp, *result.film);
-    log_info("wrote checkpoint '{}'; continue with: candela render {} -o {} --resume {}",
-             checkpoint, o.scene, output, checkpoint);
-  }
-  if (!o.ray_tree.empty()) {
+  if (!o.ray_tree.empty() && !result.stopped_in_prepare) {
     const auto tree = result.prepared->explain_pixel(o.ray_tree[0], o.ray_tree[1]);
     const Color film_value = result.film->pixel(o.ray_tree[0], o.ray_tree[1]);
     std::printf("%s", tree->text.c_str());
@@ -194,31 +185,12 @@ int run_render(const RenderOptions& o) {
                     .c_str());
     if (!o.ray_tree_json.empty()) {
       std::FILE* f = std::fopen(o.ray_tree_json.c_str(), "w");
-      if (!f || std::fputs(tree->json.c_str(), f) < 0)
-        throw InputError(
+      if (!f || std::fputs(tree->json.c_str(), f) < 0 || std::fclose(f) != 0)
+        result.output_failures.push_back(
             fmt::format("cannot write '{}': {}", o.ray_tree_json, std::strerror(errno)));
-      std::fclose(f);
     }
   }
-  const uint64_t done = result.film->total_samples();
-  const uint64_t total =
-      static_cast<uint64_t>(scene.camera.width) * scene.camera.height * result.spp;
-  if (result.spp == kUnlimitedSpp && !result.interrupted) {
-    if (!o.quiet)
-      log_info("wrote '{}' ({}, {:.1f} spp in the time budget, render {:.3f} s)", output,
-               result.integrator, static_cast<double>(done) / (total / result.spp),
-               result.render_s);
-    return 0;
-  }
-  if (result.interrupted) {
-    log_warning("interrupted: wrote '{}' with {} of {} samples ({:.1f}%)", output, done, total,
-                100.0 * done / std::max<uint64_t>(total, 1));
-    return 130;
-  }
-  if (!o.quiet)
-    log_info("wrote '{}' ({}, {} spp, prepare {:.3f} s, render {:.3f} s)", output,
-             result.integrator, result.spp, result.prepare_s, result.render_s);
-  return 0;
+  return write_render_outputs(o, scene, output, result);
 }
 
 }  // namespace candela::cli

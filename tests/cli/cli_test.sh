@@ -242,6 +242,114 @@ case $name in
     # glvnd with no EGL vendor library: no OpenGL at all. One clear error, exit status 1.
     scene
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_error 1 "gl: no OpenGL context" "libegl-mesa0" -- render "$dir/s.json" -i gl -o "$dir/o.png" ;;
+  sigint_stops_photon_tracing)
+    # Ctrl-C during photon tracing (photon.count 1e8, minutes of work) and during sppm's first
+    # photon pass (1e9 photons) ends the render within a second: exit 130, a message that nothing
+    # was rendered, no image. The bound is wide (2 s): a behaviour check, not a speed test.
+    W=32 H=24 scene
+    for args in "-i photon --set photon.count=1e8" "-i sppm --set sppm.photons=1e9"; do
+      "$bin" render "$dir/s.json" $args --threads 2 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1 &
+      pid=$!
+      sleep 1
+      kill -INT $pid
+      start=$(date +%s.%N)
+      wait $pid
+      status=$?
+      end=$(date +%s.%N)
+      [ "$status" = 130 ] || fail "$args: exit status $status, expected 130: $(cat "$dir/log.txt")"
+      python3 -c "import sys; sys.exit(0 if $end - $start < 2.0 else 1)" || fail "$args: took $(python3 -c "print($end - $start)") s to stop"
+      grep -q "before any pass was finished: nothing to write" "$dir/log.txt" || fail "$args: no message: $(cat "$dir/log.txt")"
+      [ ! -e "$dir/p.pfm" ] || fail "$args: wrote an image of nothing"
+    done
+    grep -q "interrupted during the first pass of 'sppm'" "$dir/log.txt" || fail "sppm: $(cat "$dir/log.txt")" ;;
+  time_budget_stops_photon_tracing)
+    # --time 1 counts the photon tracing: a 1e8-photon phase ends after 1 s (under 3 s in all),
+    # with a clear error and no image; --time that is not a positive finite number is refused.
+    W=32 H=24 scene
+    start=$(date +%s.%N)
+    "$bin" render "$dir/s.json" -i photon --set photon.count=1e8 --threads 2 --time 1 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1
+    status=$?
+    end=$(date +%s.%N)
+    [ "$status" = 1 ] || fail "exit status $status, expected 1: $(cat "$dir/log.txt")"
+    python3 -c "import sys; sys.exit(0 if $end - $start < 3.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s"
+    grep -qF "candela: error: the time budget (1 s) ended while preparing 'photon'" "$dir/log.txt" || fail "no message: $(cat "$dir/log.txt")"
+    grep -q "photon tracing stopped after [0-9]* of [0-9]* photons" "$dir/log.txt" || fail "no photon count: $(cat "$dir/log.txt")"
+    [ ! -e "$dir/p.pfm" ] || fail "wrote an image of nothing"
+    for t in nan inf -inf 0 -1 1e999 abc; do
+      expect_error 105 "--time: expected a positive finite number of seconds, found '$t'" -- render "$dir/s.json" --time "$t" -o "$dir/o.png"
+      expect_error 105 "--time: expected a positive finite number of seconds" -- compare "$dir/s.json" -i local,local --time "$t" -o "$dir/cmp"
+    done ;;
+  checkpoint_damaged_refused)
+    # A checkpoint ends with the FNV-1a hash of its bytes: a flipped byte in the film data, in
+    # the header, or a truncated file is refused before anything is rendered or written.
+    INTEGRATOR=path MATERIAL=grey scene
+    "$bin" render "$dir/s.json" -q --spp 100000 --time 0.2 -o "$dir/o.exr" || fail "render failed"
+    python3 - "$dir/o.exr.ckpt" "$dir" <<'PY'
+import sys
+d = bytearray(open(sys.argv[1], 'rb').read())
+for name, pos in (('film', len(d) // 2), ('head', 30)):
+    e = bytearray(d); e[pos] ^= 0x10; open(f'{sys.argv[2]}/{name}.ckpt', 'wb').write(e)
+open(f'{sys.argv[2]}/short.ckpt', 'wb').write(d[:len(d) - 1000])
+open(f'{sys.argv[2]}/v1.ckpt', 'wb').write(d.replace(b'candela-checkpoint 2', b'candela-checkpoint 1', 1))
+PY
+    expect_error 1 "checkpoint '$dir/film.ckpt' is damaged (checksum" "render again without --resume" -- render "$dir/s.json" --spp 100000 --time 0.2 -o "$dir/r.exr" --resume "$dir/film.ckpt"
+    expect_error 1 "checkpoint '$dir/head.ckpt' is damaged (checksum" -- render "$dir/s.json" --spp 100000 --time 0.2 -o "$dir/r.exr" --resume "$dir/head.ckpt"
+    expect_error 1 "checkpoint '$dir/short.ckpt' is damaged (truncated" -- render "$dir/s.json" --spp 100000 --time 0.2 -o "$dir/r.exr" --resume "$dir/short.ckpt"
+    expect_error 1 "from another version of candela" -- render "$dir/s.json" --spp 100000 --time 0.2 -o "$dir/r.exr" --resume "$dir/v1.ckpt"
+    [ ! -e "$dir/r.exr" ] || fail "wrote an image from a damaged checkpoint" ;;
+  resume_hint_is_a_command)
+    # The "continue with:" hint repeats every option the checkpoint depends on (-i, --spp,
+    # --time, --set, --seed, quoted where needed): run as printed, it resumes. A checkpoint with
+    # more samples than --spp asks for is written as it is, and says so.
+    scene; mv "$dir/s.json" "$dir/my scene.json"
+    "$bin" render "$dir/my scene.json" -i path --spp 100000 --time 0.3 --seed 5 --set path.rr_depth=2 --max-depth 3 -o "$dir/out put.exr" > "$dir/log.txt" 2>&1 || fail "status $?: $(cat "$dir/log.txt")"
+    hint=$(sed -n 's/.*; continue with: //p' "$dir/log.txt")
+    [ -n "$hint" ] || fail "no hint: $(cat "$dir/log.txt")"
+    case $hint in *"-i path --spp 100000 --time 0.3 --max-depth 3 --seed 5 --set path.rr_depth=2 --resume '$dir/out put.exr.ckpt'"*) ;; *) fail "hint: $hint" ;; esac
+    eval "$hint" > "$dir/log2.txt" 2>&1 || fail "the hint failed: $hint: $(cat "$dir/log2.txt")"
+    grep -q "resuming from '$dir/out put.exr.ckpt': [0-9.]* spp done; rendering passes until the time budget ends" "$dir/log2.txt" || fail "$(cat "$dir/log2.txt")"
+    "$bin" render "$dir/my scene.json" -i path --spp 4 --seed 5 --set path.rr_depth=2 --max-depth 3 -o "$dir/four.exr" --resume "$dir/out put.exr.ckpt" > "$dir/log3.txt" 2>&1 || fail "status $?: $(cat "$dir/log3.txt")"
+    grep -q "it already has [0-9]* spp, at least the 4 asked for: nothing to render, the image is written as it is" "$dir/log3.txt" || fail "$(cat "$dir/log3.txt")"
+    [ -s "$dir/four.exr" ] || fail "no image" ;;
+  image_write_failure_rescued)
+    # An image that cannot be written (here the path is a directory) goes to
+    # ./candela-rescue-STEM.exr, said so, exit 1; past `ulimit -f` (a full disk) every write
+    # fails: a clear error, exit 1, no temporary files left.
+    scene
+    mkdir -p "$dir/out/o.png" "$dir/work"
+    (cd "$dir/work" && "$bin" render "$dir/s.json" -q -o "$dir/out/o.png") > "$dir/log.txt" 2>&1
+    [ "$?" = 1 ] || fail "exit status $?, expected 1: $(cat "$dir/log.txt")"
+    grep -qF "cannot write '$dir/out/o.png': Is a directory; the image is in '$dir/work/candela-rescue-o.exr' instead" "$dir/log.txt" || fail "$(cat "$dir/log.txt")"
+    [ -s "$dir/work/candela-rescue-o.exr" ] || fail "no rescue image"
+    INTEGRATOR=path scene
+    mkdir -p "$dir/full"
+    (cd "$dir/full" && ulimit -f 4 && "$bin" render "$dir/s.json" -q --spp 100000 --time 0.2 -o "$dir/full/o.pfm") > "$dir/log.txt" 2>&1
+    [ "$?" = 1 ] || fail "exit status $?, expected 1: $(cat "$dir/log.txt")"
+    grep -qF "cannot write '$dir/full/o.pfm': File too large" "$dir/log.txt" || fail "$(cat "$dir/log.txt")"
+    grep -qF "the render is lost" "$dir/log.txt" || fail "$(cat "$dir/log.txt")"
+    [ -z "$(ls "$dir/full")" ] || fail "files left: $(ls "$dir/full")" ;;
+  radiosity_export_failure_keeps_image)
+    # The PLY export fails after the solve: the image is still written, the failure reported
+    # after it, exit 1.
+    scene; bad "s['shapes'] = [s['shapes'][1]]"
+    "$bin" render "$dir/bad.json" -i radiosity --set radiosity.patches=16 -q --radiosity-export "$dir/none/x.ply" -o "$dir/r.png" > "$dir/log.txt" 2>&1
+    [ "$?" = 1 ] || fail "exit status $?, expected 1: $(cat "$dir/log.txt")"
+    grep -qF "candela: error: radiosity.export: cannot write '$dir/none/x.ply'" "$dir/log.txt" || fail "$(cat "$dir/log.txt")"
+    [ -s "$dir/r.png" ] || fail "the image was lost" ;;
+  output_is_not_an_input)
+    # -o naming the scene file (here a scene called s.png), directly, by another path or by a
+    # link, is refused before any work; the scene is untouched.
+    scene; cp "$dir/s.json" "$dir/s.png"; ln -s "$dir/s.png" "$dir/link.png"
+    expect_error 1 "-o '$dir/s.png' is the scene file" "choose another output" -- render "$dir/s.png" -o "$dir/s.png"
+    expect_error 1 "is the scene file" -- render "$dir/s.png" -o "$dir/./s.png"
+    expect_error 1 "-o '$dir/link.png' is the scene file" -- render "$dir/s.png" -o "$dir/link.png"
+    cmp -s "$dir/s.json" "$dir/s.png" || fail "the scene was overwritten" ;;
+  compare_bad_lists_and_outputs)
+    # -i with empty names and -o naming a file are clear errors (compare -o names a folder).
+    scene; touch "$dir/file"
+    expect_error 1 "compare: -i ',,,': an empty integrator name (at character 1)" -- compare "$dir/s.json" -i ",,," --spp 2
+    expect_error 1 "compare: -i 'path,': an empty integrator name (at character 6)" -- compare "$dir/s.json" -i "path," --spp 2
+    expect_error 1 "compare: -o '$dir/file' is a file; -o names the folder" -- compare "$dir/s.json" -i local,local --spp 1 -o "$dir/file" ;;
   *) fail "unknown test $name" ;;
 esac
 echo "PASS: $name"

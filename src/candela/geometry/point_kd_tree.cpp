@@ -4,6 +4,7 @@
 #include <tuple>
 
 #include "candela/core/parallel.h"
+#include "candela/core/render_control.h"
 
 namespace candela {
 
@@ -43,7 +44,9 @@ PointKdTree::PointKdTree(std::span<const glm::vec3> points) {
     }
     level = std::move(next);
   }
+  const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
   parallel_for(static_cast<int>(level.size()), [&](int i) {
+    if (stop->load()) return;
     const auto [node, begin, end] = level[i];
     build(node, begin, end);
   });

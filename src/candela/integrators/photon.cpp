@@ -148,6 +148,7 @@ void PhotonIntegrator::prepare(const Scene& scene) {
         "method 'dipole' yet (its light carries no path labels in photon)");
   maps_ = build_photon_maps(
       PhotonContext{scene, *mc_.accel, *mc_.lights, media_active_ ? &media_ : nullptr}, o);
+  if (current_stop_flag()->load()) return;  // Ctrl-C or --time: the render won't run
   const auto t0 = std::chrono::steady_clock::now();
   irradiance_ = IrradianceCache();
   if (irradiance_cache_ && !direct_visualisation_ && !maps_.global.empty())

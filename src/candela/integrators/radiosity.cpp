@@ -248,6 +248,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     fo.seed = seed;
     fo.hemicube_at = coverage.centre;
     FormFactorMatrix F = compute_form_factor_matrix(*mesh_, *accel_, fo);
+    if (current_stop_flag()->load()) return;  // Ctrl-C or --time: the render won't run
     stats_.form_factor_s = F.seconds;
     stats_.form_factors = F.evaluations;
     stats_.rays += F.rays;
@@ -310,6 +311,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     ho.seed = seed;
     HierarchicalRadiosity hr(*mesh_, *accel_, direct, ho);
     const HierarchicalResult r = hr.solve();
+    if (current_stop_flag()->load()) return;  // Ctrl-C or --time: the render won't run
     leaf_radiosity_ = hr.leaf_radiosity();
     record_solve(r, &stats_);
     stats_.links = r.links;
@@ -329,8 +331,12 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
 
   const std::string path = str("export");
   if (!path.empty()) {
-    write_patches_ply(path, *mesh_, leaf_radiosity_);
-    log_info("radiosity: wrote {} patches to '{}'", n, path);
+    try {
+      write_patches_ply(path, *mesh_, leaf_radiosity_);
+      log_info("radiosity: wrote {} patches to '{}'", n, path);
+    } catch (const InputError& e) {
+      record_output_failure(e.what());  // the render goes on; reported after the image
+    }
   }
 
   display_ =

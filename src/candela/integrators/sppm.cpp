@@ -243,7 +243,7 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
       photon_pass_media(pass, control);
     else
       photon_pass(pass, control);
-    if (control.cancel) break;
+    if (control.cancel || control.stop) break;
     photons_emitted_ += photons_per_pass_;
     // The progressive radiance estimate (Hachisuka & Jensen 2009 eq. 9-11), then the image.
     const double inv_emitted = 1.0 / static_cast<double>(photons_emitted_);

@@ -104,6 +104,7 @@ class SppmIntegrator : public Integrator {
     const uint64_t seed =
         hash_combine(scene_->render.seed, 0x5bb0000 + static_cast<uint64_t>(pass));
     parallel_for(static_cast<int>(chunks), [&](int chunk) {
+      if (control.stop) return;  // Ctrl-C or --time: the pass is dropped (render())
       const uint64_t begin = static_cast<uint64_t>(chunk) * kChunk;
       const uint64_t end = std::min(photons_per_pass_, begin + kChunk);
       uint64_t rays = 0;

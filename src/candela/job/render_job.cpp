@@ -7,6 +7,7 @@
 #include "candela/core/log.h"
 #include "candela/job/settings_check.h"
 #include "candela/render/checkpoint.h"
+#include "candela/render/render_loop.h"
 
 namespace candela {
 
@@ -51,24 +52,33 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
   if (!resume_checkpoint.empty()) {
     const CheckpointInfo info = read_checkpoint(resume_checkpoint, scene, *result.film);
     if (control.spp <= 0) control.spp = info.spp;
-    log_info("resuming from '{}': {} samples done", resume_checkpoint, info.samples);
   }
   if (control.spp <= 0)
     control.spp = scene.render.spp.value_or(control.time_budget_s ? kUnlimitedSpp
                                                                   : integrator->default_spp());
   result.spp = control.spp;
+  if (!resume_checkpoint.empty())
+    log_info("resuming from '{}': {}", resume_checkpoint,
+             resume_summary(*result.film, control.spp, control.spp == kUnlimitedSpp));
 
-  const auto t0 = std::chrono::steady_clock::now();
-  integrator->prepare(scene);
-  const auto t1 = std::chrono::steady_clock::now();
+  // The time budget counts from here: prepare (photon tracing, form factors) is part of it.
   control.start = std::chrono::steady_clock::now();
-  if (!control.cancel) integrator->render(*result.film, control);
-  const auto t2 = std::chrono::steady_clock::now();
+  const auto t0 = control.start;
+  std::chrono::steady_clock::time_point t1, t2;
+  {
+    StopWatch watch(control);  // raises control.stop on Ctrl-C or at the end of the budget
+    integrator->prepare(scene);
+    t1 = std::chrono::steady_clock::now();
+    result.stopped_in_prepare = control.stop || control.cancel;
+    if (!result.stopped_in_prepare) integrator->render(*result.film, control);
+    t2 = std::chrono::steady_clock::now();
+    result.output_failures = std::move(control.output_failures);
+  }
   result.prepare_s = std::chrono::duration<double>(t1 - t0).count();
   result.render_s = std::chrono::duration<double>(t2 - t1).count();
   result.interrupted = control.cancel.load();
-  result.complete = result.film->total_samples() ==
-                    static_cast<uint64_t>(scene.camera.width) * scene.camera.height * control.spp;
+  result.out_of_time = !result.interrupted && (control.stop || control.out_of_time());
+  result.complete = min_sample_count(*result.film) >= static_cast<uint32_t>(control.spp);
   result.display_referred = integrator->display_referred();
   result.prepared = std::move(integrator);
   return result;

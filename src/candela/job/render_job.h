@@ -6,6 +6,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "candela/core/render_control.h"
 #include "candela/film/film.h"
@@ -22,7 +23,13 @@ struct RenderResult {
   std::string integrator;
   int spp = 0;                    // the budget asked for
   bool interrupted = false;       // cancelled before the budget was met
-  bool complete = false;          // every pixel has spp samples
+  bool out_of_time = false;       // the time budget ended (not interrupted)
+  bool stopped_in_prepare = false;  // stopped before the first pass: the film has only what it
+                                    // was resumed with (render/render_loop.h)
+  bool complete = false;          // every pixel has (at least) spp samples
+  // Side outputs that failed (e.g. radiosity.export), each one line: the caller reports them
+  // after writing the image and exits non-zero (core/render_control.h, record_output_failure).
+  std::vector<std::string> output_failures;
   bool display_referred = false;  // see Integrator::display_referred
   double prepare_s = 0.0;
   double render_s = 0.0;
@@ -43,7 +50,9 @@ inline constexpr int kUnlimitedSpp = 1 << 30;
 // ones) or settings the integrator cannot honour. `control.spp` is set, if it is 0, from the
 // checkpoint, else from the scene, else kUnlimitedSpp under a time budget, else the
 // integrator's default. A non-empty `resume_checkpoint` (render/checkpoint.h) is loaded into the
-// film first and the render continues from it.
+// film first and the render continues from it. The time budget counts from the start of
+// prepare(); Ctrl-C (control.cancel) or the end of the budget during prepare() skips the passes
+// (stopped_in_prepare), during the passes keeps every finished one (core/render_control.h).
 RenderResult render_scene(const Scene& scene, RenderControl& control,
                           const std::string& resume_checkpoint = "");
 

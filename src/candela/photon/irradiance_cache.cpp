@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "candela/core/parallel.h"
+#include "candela/core/render_control.h"
 
 namespace candela {
 
@@ -17,7 +18,9 @@ IrradianceCache::IrradianceCache(const PhotonMap& global, const EstimateOptions&
   stride = std::max<size_t>(stride, 1);
   const size_t n = (global.size() + stride - 1) / stride;
   entries_.resize(n);
+  const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
   parallel_for(static_cast<int>((n + kChunk - 1) / kChunk), [&](int chunk) {
+    if (stop->load()) return;
     std::vector<PhotonNeighbor> scratch;
     // The map is in kd-tree order, so consecutive entries are neighbours: each search starts
     // from the previous radius (EstimateOptions::radius_hint).

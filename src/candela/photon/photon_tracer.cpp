@@ -2,7 +2,9 @@
 
 #include <chrono>
 
+#include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/core/render_control.h"
 #include "candela/photon/volume_photon_tracer.h"
 
 namespace candela {
@@ -91,6 +93,7 @@ lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, d
 PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
                              const std::atomic<bool>* cancel) {
   PhotonMaps maps;
+  if (!cancel) cancel = current_stop_flag();  // Ctrl-C or --time (core/render_control.h)
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<Photon> global, caustic, volume;
   maps.global_emitted = trace_chunks(
@@ -120,6 +123,10 @@ PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
       [](const VolumePhotonEvent&, std::vector<Photon>&) {
         return false;  // a medium event ends L S+ D
       });
+  if (cancel->load()) {  // stopped: no kd-trees for a render that will not run
+    log_warning("photon tracing stopped after {} of {} photons", maps.global_emitted + maps.caustic_emitted, o.global_photons + o.caustic_photons);
+    return maps;
+  }
   normalise(&global, maps.global_emitted);
   normalise(&caustic, maps.caustic_emitted);
   normalise(&volume, maps.global_emitted);

@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/radiosity/hemicube.h"
 #include "candela/radiosity/polygon_form_factor.h"
@@ -28,6 +29,7 @@ std::vector<std::pair<Vec3, double>> hemicube_placements(const Element& e, int p
 FormFactorMatrix compute_form_factor_matrix(const PatchMesh& mesh, const Accel& accel,
                                             const FormFactorOptions& options,
                                             const std::atomic<bool>* cancel) {
+  if (!cancel) cancel = current_stop_flag();  // Ctrl-C or --time (core/render_control.h)
   const auto t0 = std::chrono::steady_clock::now();
   FormFactorMatrix m;
   m.n = mesh.leaf_count();

@@ -7,6 +7,7 @@
 #include <chrono>
 
 #include "candela/core/log.h"
+#include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/radiosity/polygon_form_factor.h"
 #include "candela/radiosity/raycast_form_factor.h"
@@ -207,6 +208,7 @@ double HierarchicalRadiosity::sweep(bool gauss_seidel) {
 }
 
 HierarchicalResult HierarchicalRadiosity::solve(const std::atomic<bool>* cancel) {
+  if (!cancel) cancel = current_stop_flag();  // Ctrl-C or --time (core/render_control.h)
   const auto t0 = std::chrono::steady_clock::now();
   HierarchicalResult result;
   const std::vector<int>& roots = mesh_.roots();

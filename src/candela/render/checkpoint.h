@@ -16,7 +16,8 @@ namespace candela {
 // max_depth, resolution, and a hash of the scene file's bytes.
 std::string render_fingerprint(const Scene& scene);
 
-// Writes atomically (temp file + rename). Throws InputError if the file cannot be written.
+// Writes atomically (temp file + rename), the checksum last. Throws InputError (with the
+// system's reason) if the file cannot be written.
 void write_checkpoint(const std::string& path, const Scene& scene, int spp, const Film& film);
 
 struct CheckpointInfo {
@@ -24,7 +25,13 @@ struct CheckpointInfo {
   uint64_t samples = 0;  // samples in the film
 };
 // Loads the film state into `film` (sized for the scene). Throws InputError naming the file if
-// it is unreadable, not a checkpoint, or from a different scene or settings (saying which).
+// it is unreadable, not a checkpoint, from a different scene or settings (saying which), or
+// damaged: a checkpoint ends with the FNV-1a hash of all its bytes (Fowler, Noll, Vo; 64 bit),
+// checked before the film is read, so a flipped or missing byte is refused.
 CheckpointInfo read_checkpoint(const std::string& path, const Scene& scene, Film& film);
+
+// One line for the resume message: the samples `film` has and those a render to `spp` adds
+// ("37 of 256 spp done; 219 spp to render (...)"), or that it has them all already.
+std::string resume_summary(const Film& film, int spp, bool until_time_budget);
 
 }  // namespace candela

@@ -5,6 +5,7 @@
 
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/core/render_control.h"
 #include "candela/core/sampling.h"
 #include "candela/geometry/surface_points.h"
 #include "candela/materials/fresnel.h"
@@ -47,6 +48,7 @@ void DipoleLighting::prepare(const Scene& scene, const Accel& accel, const Light
                              const DipoleOptions& o, const Radiance& indirect) {
   materials_.clear();
   samples_ = 0;
+  const std::atomic<bool>* stop = current_stop_flag();  // core/render_control.h
   max_solid_angle_ = o.max_solid_angle;
   accel_ = &accel;
   lights_ = &lights;
@@ -63,6 +65,7 @@ void DipoleLighting::prepare(const Scene& scene, const Accel& accel, const Light
     std::vector<IrradianceSample> samples(points.size());
     const double eta = m->ior;
     parallel_for(static_cast<int>(points.size()), [&](int i) {
+      if (stop->load()) return;  // Ctrl-C or --time: the render won't run
       const SurfacePoint& sp = points[i];
       Pcg32 rng(hash_combine(o.seed, 0xd1b0 + mi), static_cast<uint64_t>(i));
       Color e(0.0);
@@ -107,6 +110,7 @@ void DipoleLighting::prepare(const Scene& scene, const Accel& accel, const Light
       std::vector<Vec3> p(points.size()), n(points.size());
       std::vector<Color> exitance(points.size());
       parallel_for(static_cast<int>(points.size()), [&](int i) {
+        if (stop->load()) return;
         p[i] = points[i].p;
         n[i] = points[i].n;
         exitance[i] = pm.octree.exitance(points[i].p, pm.dipole, o.max_solid_angle);

@@ -28,6 +28,13 @@ Ray progressive_camera_ray(const Camera& camera, uint64_t seed, int x, int y, in
   return camera.generate_ray(x + u.x, y + u.y, lens);
 }
 
+uint32_t min_sample_count(const Film& film) {
+  uint32_t fewest = ~0u;
+  for (int y = 0; y < film.height(); ++y)
+    for (int x = 0; x < film.width(); ++x) fewest = std::min(fewest, film.sample_count(x, y));
+  return fewest;
+}
+
 std::vector<Tile> image_tiles(int width, int height) {
   std::vector<Tile> tiles;
   for (int y = 0; y < height; y += kTileSize)

@@ -32,6 +32,9 @@ std::vector<Tile> image_tiles(int width, int height);
 int run_tiled_passes(const Film& film, RenderControl& control,
                      const std::function<void(const Tile&, int pass)>& fn);
 
+// The fewest samples any pixel of `film` has (the passes finished over the whole image).
+uint32_t min_sample_count(const Film& film);
+
 // Seed for pixel (x, y) of an image of `width` in render `seed`: the same pixel gets the same
 // random numbers whatever the thread count or tile order.
 uint64_t pixel_seed(uint64_t seed, int x, int y, int width);

@@ -223,14 +223,7 @@ void BM_CausticEqualTime(benchmark::State& state) {
       scene->render.seed = 5;
       RenderControl control;
       control.spp = kUnlimitedSpp;  // passes until the time is used
-      control.time_budget_s = budget;
-      if (std::string(name) == "photon") {
-        // Photon tracing counts against the budget: measure it, then render for the rest.
-        RenderControl probe;
-        probe.spp = 1;
-        const double prepare = render_scene(*scene, probe).prepare_s;
-        control.time_budget_s = std::max(0.1, budget - prepare);
-      }
+      control.time_budget_s = budget;  // photon tracing counts against it (render_job.h)
       RenderResult res = render_scene(*scene, control);
       state.counters[std::string("rmse_") + name] = region_rmse(*res.film, ref);
       state.counters[std::string("spp_") + name] =

@@ -307,7 +307,7 @@ PY
     [ -n "$hint" ] || fail "no hint: $(cat "$dir/log.txt")"
     case $hint in *"-i path --spp 100000 --time 0.3 --max-depth 3 --seed 5 --set path.rr_depth=2 --resume '$dir/out put.exr.ckpt'"*) ;; *) fail "hint: $hint" ;; esac
     eval "$hint" > "$dir/log2.txt" 2>&1 || fail "the hint failed: $hint: $(cat "$dir/log2.txt")"
-    grep -q "resuming from '$dir/out put.exr.ckpt': [0-9.]* spp done; rendering passes until the time budget ends" "$dir/log2.txt" || fail "$(cat "$dir/log2.txt")"
+    grep -q "resuming from '$dir/out put.exr.ckpt': [0-9.]* of 100000 spp done; [0-9]* samples to render, or as many as 0.3 s allow" "$dir/log2.txt" || fail "$(cat "$dir/log2.txt")"
     "$bin" render "$dir/my scene.json" -i path --spp 4 --seed 5 --set path.rr_depth=2 --max-depth 3 -o "$dir/four.exr" --resume "$dir/out put.exr.ckpt" > "$dir/log3.txt" 2>&1 || fail "status $?: $(cat "$dir/log3.txt")"
     grep -q "it already has [0-9]* spp, at least the 4 asked for: nothing to render, the image is written as it is" "$dir/log3.txt" || fail "$(cat "$dir/log3.txt")"
     [ -s "$dir/four.exr" ] || fail "no image" ;;

@@ -59,7 +59,8 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
   result.spp = control.spp;
   if (!resume_checkpoint.empty())
     log_info("resuming from '{}': {}", resume_checkpoint,
-             resume_summary(*result.film, control.spp, control.spp == kUnlimitedSpp));
+             resume_summary(*result.film, control.spp, control.spp == kUnlimitedSpp,
+                            control.time_budget_s));
 
   // The time budget counts from here: prepare (photon tracing, form factors) is part of it.
   control.start = std::chrono::steady_clock::now();

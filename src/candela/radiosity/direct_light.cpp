@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 
+#include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 
@@ -42,7 +43,9 @@ std::vector<Color> leaf_direct_irradiance(const PatchMesh& mesh, const Accel& ac
   std::atomic<uint64_t> total{0};
   const int count = std::max(1, samples);
   const int env_count = std::max(16, samples);
+  const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+    if (stop->load()) return;
     uint64_t local = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {
       const Element& e = mesh.element(mesh.leaves()[i]);

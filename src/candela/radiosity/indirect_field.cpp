@@ -5,6 +5,7 @@
 
 #include <atomic>
 
+#include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 
@@ -21,7 +22,9 @@ std::pair<uint64_t, int> for_each_leaf(const PatchMesh& mesh, const Visit& visit
   std::atomic<uint64_t> traced{0};
   std::atomic<int> covered{0};
   const size_t n = mesh.leaves().size();
+  const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& r) {
+    if (stop->load()) return;
     uint64_t local = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {
       const Element& e = mesh.element(mesh.leaves()[i]);

@@ -197,7 +197,8 @@ CheckpointInfo read_checkpoint(const std::string& path, const Scene& scene, Film
   return info;
 }
 
-std::string resume_summary(const Film& film, int spp, bool until_time_budget) {
+std::string resume_summary(const Film& film, int spp, bool unlimited_spp,
+                           std::optional<double> time_budget_s) {
   uint32_t fewest = ~0u, most = 0;
   for (int y = 0; y < film.height(); ++y)
     for (int x = 0; x < film.width(); ++x) {
@@ -210,15 +211,18 @@ std::string resume_summary(const Film& film, int spp, bool until_time_budget) {
       fewest == most ? fmt::format("{}", fewest)
                      : fmt::format("{:.2f} ({} to {} per pixel)",
                                    static_cast<double>(film.total_samples()) / pixels, fewest, most);
-  if (until_time_budget)
-    return fmt::format("{} spp done; rendering passes until the time budget ends", done);
+  if (unlimited_spp)
+    return fmt::format("{} spp done; rendering passes until the time budget ({} s) ends", done,
+                       time_budget_s.value_or(0.0));
   if (fewest >= static_cast<uint32_t>(spp))
     return fmt::format(
         "it already has {} spp, at least the {} asked for: nothing to render, the image is "
         "written as it is",
         done, spp);
   const uint64_t to_do = pixels * static_cast<uint64_t>(spp) - film.total_samples();
-  return fmt::format("{} of {} spp done; {} samples to render", done, spp, to_do);
+  return fmt::format("{} of {} spp done; {} samples to render{}", done, spp, to_do,
+                     time_budget_s ? fmt::format(", or as many as {} s allow", *time_budget_s)
+                                   : std::string());
 }
 
 }  // namespace candela

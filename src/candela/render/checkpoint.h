@@ -5,6 +5,7 @@
 // the film alone says where to continue (render_loop.h).
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "candela/film/film.h"
@@ -32,6 +33,7 @@ CheckpointInfo read_checkpoint(const std::string& path, const Scene& scene, Film
 
 // One line for the resume message: the samples `film` has and those a render to `spp` adds
 // ("37 of 256 spp done; 219 spp to render (...)"), or that it has them all already.
-std::string resume_summary(const Film& film, int spp, bool until_time_budget);
+std::string resume_summary(const Film& film, int spp, bool unlimited_spp,
+                           std::optional<double> time_budget_s);
 
 }  // namespace candela

@@ -222,7 +222,7 @@ void BM_CausticEqualTime(benchmark::State& state) {
       scene->render.integrator = name;
       scene->render.seed = 5;
       RenderControl control;
-      control.spp = kUnlimitedSpp;  // passes until the time is used
+      control.spp = kUnlimitedSpp;     // passes until the time is used
       control.time_budget_s = budget;  // photon tracing counts against it (render_job.h)
       RenderResult res = render_scene(*scene, control);
       state.counters[std::string("rmse_") + name] = region_rmse(*res.film, ref);

@@ -159,13 +159,13 @@ std::filesystem::path output_folder(const std::string& given) {
   const fs::path dir = given.empty() ? "." : given;
   std::error_code ec;
   if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
-    throw InputError(fmt::format(
-        "compare: -o '{}' is a file; -o names the folder for the difference images",
-        given.substr(0, 100)));
+    throw InputError(
+        fmt::format("compare: -o '{}' is a file; -o names the folder for the difference images",
+                    given.substr(0, 100)));
   fs::create_directories(dir, ec);
   if (ec)
-    throw InputError(
-        fmt::format("compare: cannot create the folder '{}': {}", given.substr(0, 100), ec.message()));
+    throw InputError(fmt::format("compare: cannot create the folder '{}': {}", given.substr(0, 100),
+                                 ec.message()));
   return dir;
 }
 

@@ -148,7 +148,8 @@ int run_render(const RenderOptions& o) {
       o.output.empty() ? std::filesystem::path(o.scene).stem().string() + ".png" : o.output;
   check_output_path(output);
   check_not_an_input("-o", output, scene, o);
-  if (!o.radiosity_export.empty()) check_not_an_input("--radiosity-export", o.radiosity_export, scene, o);
+  if (!o.radiosity_export.empty())
+    check_not_an_input("--radiosity-export", o.radiosity_export, scene, o);
   if (!o.ray_tree_json.empty()) check_not_an_input("--ray-tree-json", o.ray_tree_json, scene, o);
 
   ThreadLimit thread_limit(o.threads);

@@ -38,7 +38,8 @@ CLI::Validator time_budget_validator() {
 
 std::string shell_quote(const std::string& arg) {
   if (!arg.empty() &&
-      arg.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./=,:+@%-") ==
+      arg.find_first_not_of(
+          "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./=,:+@%-") ==
           std::string::npos)
     return arg;
   std::string quoted = "'";
@@ -60,7 +61,8 @@ std::string resume_command(const RenderOptions& o, const std::string& output,
   if (o.max_depth) add("--max-depth", std::to_string(*o.max_depth));
   if (o.seed) add("--seed", std::to_string(*o.seed));
   for (const std::string& s : o.set) add("--set", s);
-  if (!o.resolution.empty()) add("--resolution", fmt::format("{},{}", o.resolution[0], o.resolution[1]));
+  if (!o.resolution.empty())
+    add("--resolution", fmt::format("{},{}", o.resolution[0], o.resolution[1]));
   if (!o.paths.empty()) add("--paths", o.paths);
   for (const std::string& l : o.lpe) add("--lpe", l);
   if (!o.radiosity_export.empty()) add("--radiosity-export", o.radiosity_export);
@@ -85,9 +87,10 @@ void check_not_an_input(const std::string& flag, const std::string& output, cons
   for (const auto& [path, what] : inputs) {
     std::error_code ec;
     if (fs::equivalent(fs::path(output), fs::path(path), ec))
-      throw InputError(fmt::format("{} '{}' is {} ('{}'): writing it would overwrite that file; "
-                                   "choose another output",
-                                   flag, output.substr(0, 100), what, path.substr(0, 100)));
+      throw InputError(
+          fmt::format("{} '{}' is {} ('{}'): writing it would overwrite that file; "
+                      "choose another output",
+                      flag, output.substr(0, 100), what, path.substr(0, 100)));
   }
 }
 
@@ -139,7 +142,7 @@ int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::
   wo.srgb = !result.display_referred;
   std::string written = output;
   try {
-    write_image(output, image,  wo,
+    write_image(output, image, wo,
                 image_format_for_writing(output) == ImageFormat::kExr ? result.film->aov_layers()
                                                                       : std::vector<ImageLayer>{});
   } catch (const InputError& e) {
@@ -169,7 +172,8 @@ int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::
       checkpoint = rescue_path(output, ".ckpt");
       try {
         write_checkpoint(checkpoint, scene, result.spp, *result.film);
-        failures.push_back(fmt::format("{}; it is in '{}' instead", e.what(), absolute(checkpoint)));
+        failures.push_back(
+            fmt::format("{}; it is in '{}' instead", e.what(), absolute(checkpoint)));
       } catch (const InputError& e2) {
         failures.push_back(fmt::format("{}; the rescue copy failed too: {}", e.what(), e2.what()));
         checkpoint.clear();

@@ -11,7 +11,9 @@ const std::atomic<bool> kNeverStop{false};
 
 }  // namespace
 
-const std::atomic<bool>* current_stop_flag() { return t_current ? &t_current->stop : &kNeverStop; }
+const std::atomic<bool>* current_stop_flag() {
+  return t_current ? &t_current->stop : &kNeverStop;
+}
 
 void record_output_failure(const std::string& message) {
   if (!t_current) throw InputError(message);

@@ -21,12 +21,12 @@ struct RenderResult {
   // The prepared integrator, for explain_pixel(); it refers to the Scene, which must outlive it.
   std::unique_ptr<Integrator> prepared;
   std::string integrator;
-  int spp = 0;                    // the budget asked for
-  bool interrupted = false;       // cancelled before the budget was met
-  bool out_of_time = false;       // the time budget ended (not interrupted)
+  int spp = 0;                      // the budget asked for
+  bool interrupted = false;         // cancelled before the budget was met
+  bool out_of_time = false;         // the time budget ended (not interrupted)
   bool stopped_in_prepare = false;  // stopped before the first pass: the film has only what it
                                     // was resumed with (render/render_loop.h)
-  bool complete = false;          // every pixel has (at least) spp samples
+  bool complete = false;            // every pixel has (at least) spp samples
   // Side outputs that failed (e.g. radiosity.export), each one line: the caller reports them
   // after writing the image and exits non-zero (core/render_control.h, record_output_failure).
   std::vector<std::string> output_failures;

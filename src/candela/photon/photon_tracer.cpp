@@ -124,7 +124,8 @@ PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
         return false;  // a medium event ends L S+ D
       });
   if (cancel->load()) {  // stopped: no kd-trees for a render that will not run
-    log_warning("photon tracing stopped after {} of {} photons", maps.global_emitted + maps.caustic_emitted, o.global_photons + o.caustic_photons);
+    log_warning("photon tracing stopped after {} of {} photons",
+                maps.global_emitted + maps.caustic_emitted, o.global_photons + o.caustic_photons);
     return maps;
   }
   normalise(&global, maps.global_emitted);

@@ -129,9 +129,10 @@ CheckpointInfo read_checkpoint(const std::string& path, const Scene& scene, Film
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(fmt::format("cannot read checkpoint '{}'", path));
   auto damaged = [&](const std::string& why) {
-    return InputError(fmt::format("checkpoint '{}' is damaged ({}); it cannot be resumed: render "
-                                  "again without --resume",
-                                  path, why));
+    return InputError(
+        fmt::format("checkpoint '{}' is damaged ({}); it cannot be resumed: render "
+                    "again without --resume",
+                    path, why));
   };
   std::string magic(sizeof(kMagic) - 1, '\0');
   in.read(magic.data(), static_cast<std::streamsize>(magic.size()));
@@ -208,9 +209,10 @@ std::string resume_summary(const Film& film, int spp, bool unlimited_spp,
   const uint64_t pixels = static_cast<uint64_t>(film.width()) * film.height();
   // A render stopped mid-pass has pixels at n and n + 1 samples (render/render_loop.h).
   const std::string done =
-      fewest == most ? fmt::format("{}", fewest)
-                     : fmt::format("{:.2f} ({} to {} per pixel)",
-                                   static_cast<double>(film.total_samples()) / pixels, fewest, most);
+      fewest == most
+          ? fmt::format("{}", fewest)
+          : fmt::format("{:.2f} ({} to {} per pixel)",
+                        static_cast<double>(film.total_samples()) / pixels, fewest, most);
   if (unlimited_spp)
     return fmt::format("{} spp done; rendering passes until the time budget ({} s) ends", done,
                        time_budget_s.value_or(0.0));
@@ -220,9 +222,9 @@ std::string resume_summary(const Film& film, int spp, bool unlimited_spp,
         "written as it is",
         done, spp);
   const uint64_t to_do = pixels * static_cast<uint64_t>(spp) - film.total_samples();
-  return fmt::format("{} of {} spp done; {} samples to render{}", done, spp, to_do,
-                     time_budget_s ? fmt::format(", or as many as {} s allow", *time_budget_s)
-                                   : std::string());
+  return fmt::format(
+      "{} of {} spp done; {} samples to render{}", done, spp, to_do,
+      time_budget_s ? fmt::format(", or as many as {} s allow", *time_budget_s) : std::string());
 }
 
 }  // namespace candela

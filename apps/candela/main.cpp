@@ -34,7 +34,11 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every other usage error (an unknown option, a value that
+    // fails its check, e.g. --time nan) exits 1 like every other bad input (README, "Errors"),
+    // not with CLI11's own codes (105, 106, ...).
+    const int status = app.exit(e);
+    return status == 0 ? 0 : 1;
   }
   try {
     if (app.got_subcommand("render")) return candela::cli::run_render(render);

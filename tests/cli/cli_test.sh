@@ -290,9 +290,9 @@ case $name in
     grep -q "photon tracing stopped after [0-9]* of [0-9]* photons" "$dir/log.txt" || fail "no photon count: $(cat "$dir/log.txt")"
     [ ! -e "$dir/p.pfm" ] || fail "wrote an image of nothing"
     for t in nan inf 0 -1 abc; do
-      expect_error 105 "--time: expected a positive finite number of seconds, found '$t'" -- render "$dir/s.json" --time "$t" -o "$dir/o.png"
+      expect_error 1 "--time: expected a positive finite number of seconds, found '$t'" -- render "$dir/s.json" --time "$t" -o "$dir/o.png"
     done
-    expect_error 105 "--time: expected a positive finite number of seconds" -- compare "$dir/s.json" -i local,local --time nan -o "$dir/cmp" ;;
+    expect_error 1 "--time: expected a positive finite number of seconds" -- compare "$dir/s.json" -i local,local --time nan -o "$dir/cmp" ;;
   checkpoint_damaged_refused)
     # A checkpoint ends with the FNV-1a hash of its bytes: a flipped byte in the film data, in
     # the header, or a truncated file is refused before anything is rendered or written.

@@ -1,6 +1,7 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/log.cpp
   ${CMAKE_CURRENT_LIST_DIR}/large_buffer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/memory_budget.cpp
   ${CMAKE_CURRENT_LIST_DIR}/sampling.cpp
   ${CMAKE_CURRENT_LIST_DIR}/distribution.cpp
   ${CMAKE_CURRENT_LIST_DIR}/parallel.cpp

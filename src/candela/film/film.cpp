@@ -5,20 +5,55 @@
 #include <ostream>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "candela/core/error.h"
+#include "candela/core/memory_budget.h"
 
 namespace candela {
 
-Film::Film(int width, int height)
-    : width_(width), height_(height), pixels_(static_cast<size_t>(width) * height) {
+namespace {
+
+// Checks the film's memory before the buffers are mapped (the Film constructor's initialiser).
+size_t checked_pixel_count(int width, int height, const std::string& where) {
   CANDELA_CHECK(width > 0 && height > 0);
+  require_memory(Film::bytes_needed(width, height, 0, false), where,
+                 fmt::format("a {} x {} film", width, height), "lower the resolution");
+  return static_cast<size_t>(width) * static_cast<size_t>(height);
 }
 
+}  // namespace
+
+double Film::bytes_needed(int width, int height, size_t layers, bool aovs) {
+  // Per pixel: the sums (Pixel), each layer's sum and its resolved float RGB, the AOV sums and
+  // their EXR layers (albedo, normal and variance RGB, depth and samples), and the float RGB
+  // image of resolve().
+  constexpr double kRgb = 3.0 * sizeof(float);
+  const double per_pixel = sizeof(Pixel) + kRgb +
+                           static_cast<double>(layers) * (sizeof(Color) + kRgb) +
+                           (aovs ? sizeof(Aov) + 3.0 * kRgb + 2.0 * sizeof(float) : 0.0);
+  return static_cast<double>(width) * static_cast<double>(height) * per_pixel;
+}
+
+Film::Film(int width, int height, std::string where)
+    : width_(width),
+      height_(height),
+      where_(std::move(where)),
+      pixels_(checked_pixel_count(width, height, where_)) {}
+
 void Film::enable_aovs() {
-  if (aovs_.size() == 0) aovs_ = LargeBuffer<Aov>(pixels_.size());
+  if (aovs_.size() != 0) return;
+  const size_t layers = layer_names_.size();
+  require_memory(bytes_needed(width_, height_, layers, true), where_,
+                 fmt::format("a {} x {} film with AOVs and {} layers", width_, height_, layers),
+                 "lower the resolution");
+  aovs_ = LargeBuffer<Aov>(pixels_.size());
 }
 
 void Film::enable_layers(std::vector<std::string> names) {
+  require_memory(bytes_needed(width_, height_, names.size(), has_aovs()), where_,
+                 fmt::format("a {} x {} film with {} layers", width_, height_, names.size()),
+                 "lower the resolution or use fewer --lpe layers");
   layer_names_ = std::move(names);
   layers_ = LargeBuffer<Color>(layer_names_.empty() ? 0 : pixels_.size() * layer_names_.size());
 }

@@ -25,7 +25,14 @@ struct AovSample {
 
 class Film {
  public:
-  Film(int width, int height);
+  // Refuses (InputError, core/memory_budget.h) a film larger than the memory available: `where`
+  // names the setting that sized it in the message (e.g. "scene.json: /camera/resolution").
+  // enable_aovs and enable_layers check their buffers likewise.
+  Film(int width, int height, std::string where = "/camera/resolution");
+  // The bytes a width x height film holds with `layers` extra layers and optionally the AOVs,
+  // plus the float image resolve() makes of it (and one float RGB image per layer and AOV for
+  // the EXR output): what the checks compare.
+  static double bytes_needed(int width, int height, size_t layers, bool aovs);
 
   int width() const { return width_; }
   int height() const { return height_; }
@@ -116,6 +123,7 @@ class Film {
   };
   int width_;
   int height_;
+  std::string where_;
   LargeBuffer<Pixel> pixels_;
   LargeBuffer<Aov> aovs_;
   std::vector<std::string> layer_names_;

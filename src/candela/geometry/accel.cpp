@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -154,17 +155,21 @@ void set_lane(RTCRayHit16& rh, int i, const Ray& ray) {
   rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
 }
 
-// Fills a 16-wide packet from rays[0, count) and traces it; lanes >= count are inactive.
-void trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
-             bool exact = true) {
+// Fills a 16-wide packet from rays[0, count) and traces it; lanes >= count and rays that are not
+// traceable (ray.h) are inactive (a miss). Returns how many were not traceable.
+int trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
+            bool exact = true) {
   alignas(64) int valid[16];
+  int bad = 0;
   for (int i = 0; i < 16; ++i) {
-    valid[i] = i < count ? -1 : 0;
-    if (i < count) set_lane(rh, i, rays[i]);
+    valid[i] = i < count && traceable(rays[i]) ? -1 : 0;
+    bad += i < count && !valid[i];
+    if (i < count) set_lane(rh, i, valid[i] ? rays[i] : Ray{});
   }
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.rays = exact ? rays : nullptr;
   rtcIntersect16(valid, scene, &context.embree, &rh);
+  return bad;
 }
 
 // Adds `shape` to `scene` as geometry `id`: a user geometry for a sphere, a triangle mesh
@@ -259,6 +264,7 @@ struct Accel::Impl {
   std::vector<RTCScene> object_scenes;  // by Scene::objects index; null if never instanced
   std::vector<InstanceXf> instances;    // by Scene::instances index
   unsigned first_instance = 0;          // Embree geometry id of instance 0 (= shape count)
+  mutable std::atomic<uint64_t> untraced{0};  // rays refused by traceable() (ray.h)
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     for (RTCScene s : object_scenes)
@@ -328,7 +334,12 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
   bounds_ = scene_bounds(scene);
 }
 
-Accel::~Accel() = default;
+Accel::~Accel() {
+  if (const uint64_t n = impl_->untraced.load())
+    log_warning("{} rays with a non-finite or too large origin, direction or range (beyond "
+                "1.8e18) were not traced",
+                n);
+}
 
 Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
                     double t_embree, double u, double v) const {
@@ -367,6 +378,10 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
 }
 
 std::optional<Hit> Accel::intersect(const Ray& ray) const {
+  if (!traceable(ray)) {
+    ++impl_->untraced;
+    return std::nullopt;
+  }
   ExactContext context = impl_->context(&ray);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -379,6 +394,10 @@ std::optional<Hit> Accel::intersect(const Ray& ray) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
+  if (!traceable(ray)) {
+    ++impl_->untraced;
+    return true;
+  }
   ExactContext context = impl_->context(&ray);
   RTCRay r;
   set_ray(r, ray);
@@ -392,7 +411,8 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
   RTCRayHit16 rh;
   for (size_t base = 0; base < rays.size(); base += 16) {
     const int count = static_cast<int>(std::min<size_t>(16, rays.size() - base));
-    trace16(impl_->scene, rays.data() + base, count, rh, impl_->context(nullptr));
+    const int bad = trace16(impl_->scene, rays.data() + base, count, rh, impl_->context(nullptr));
+    if (bad) impl_->untraced += static_cast<uint64_t>(bad);
     for (int i = 0; i < count; ++i) {
       if (rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID) {
         hits[base + i].reset();
@@ -405,6 +425,10 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
 }
 
 float Accel::raw_intersect(const Ray& ray) const {
+  if (!traceable(ray)) {
+    ++impl_->untraced;
+    return kFloatInf;
+  }
   ExactContext context = impl_->context(nullptr);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -416,7 +440,8 @@ float Accel::raw_intersect(const Ray& ray) const {
 
 void Accel::raw_intersect16(const Ray* rays, float* t_out, int count) const {
   RTCRayHit16 rh;
-  trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false);
+  impl_->untraced += static_cast<uint64_t>(
+      trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false));
   for (int i = 0; i < count; ++i)
     t_out[i] = rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? kFloatInf : rh.ray.tfar[i];
 }

@@ -14,6 +14,19 @@ struct Ray {
   Vec3 at(double t) const { return origin + t * direction; }
 };
 
+// Whether Embree may trace the ray (issue 17: "no non-finite value reaches Embree"): Embree 3's
+// Ray::valid (kernels/common/ray.h), asserted in its debug builds and undefined behaviour in
+// release, wants |origin| and |direction| components <= FLT_LARGE = 1.844e18 and t_min, t_max
+// not NaN; a camera at 2^63, a sphere of radius 1e200 or an overflowed direction fail it. Accel
+// does not trace such a ray (a miss, or occluded for a shadow ray) and counts it.
+inline bool traceable(const Ray& r) {
+  constexpr double kLarge = 1.844e18;
+  const auto in = [](const Vec3& v) {
+    return std::abs(v.x) <= kLarge && std::abs(v.y) <= kLarge && std::abs(v.z) <= kLarge;
+  };
+  return in(r.origin) && in(r.direction) && !std::isnan(r.t_min) && !std::isnan(r.t_max);
+}
+
 // Hit::shape of a hit on an instance's geometry: no index into Scene::shapes, so that lookups by
 // shape (emitters, area lights; emissive objects are flattened into Scene::shapes when loaded)
 // find nothing; Hit::instance and Hit::object_shape say which shape was hit.

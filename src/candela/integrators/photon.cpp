@@ -8,6 +8,7 @@
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
+#include "candela/core/memory_budget.h"
 #include "candela/integrators/dipole_settings.h"
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/integrators/opengl_fog.h"
@@ -146,8 +147,15 @@ void PhotonIntegrator::prepare(const Scene& scene) {
     throw InputError(
         "photon: light path expressions (--paths, --lpe) are not supported with the subsurface "
         "method 'dipole' yet (its light carries no path labels in photon)");
-  maps_ = build_photon_maps(
-      PhotonContext{scene, *mc_.accel, *mc_.lights, media_active_ ? &media_ : nullptr}, o);
+  const PhotonContext context{scene, *mc_.accel, *mc_.lights, media_active_ ? &media_ : nullptr};
+  const PhotonMapEstimate estimate = estimate_photon_maps(context, o);
+  require_memory(estimate.bytes,
+                 setting_location(scene, "photon",
+                                  o.caustic_photons > o.global_photons ? "caustic_count" : "count"),
+                 fmt::format("{:.3g} photons stored from {} global and {} caustic emitted",
+                             estimate.photons, o.global_photons, o.caustic_photons),
+                 "lower photon.count or photon.caustic_count");
+  maps_ = build_photon_maps(context, o);
   const auto t0 = std::chrono::steady_clock::now();
   irradiance_ = IrradianceCache();
   if (irradiance_cache_ && !direct_visualisation_ && !maps_.global.empty())

@@ -7,6 +7,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/core/memory_budget.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 #include "candela/integrators/opengl_fog.h"
@@ -154,6 +155,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
   MeshingOptions mo;
   mo.patch_area = num("patch_area");
   mo.patches = inum("patches");
+  mo.where = setting_location(scene, "radiosity", mo.patch_area > 0.0 ? "patch_area" : "patches");
   // Patches need world-space geometry: instances are flattened into copies for them.
   const Scene* world = &scene;
   if (!scene.instances.empty()) {
@@ -237,6 +239,10 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
           "radiosity: method full needs {:.1f} GiB of form factors for {} patches (limit {:.0f} "
           "GiB); use method hierarchical or fewer patches",
           full_matrix_bytes(n) / (1ull << 30), n, kFullMatrixMaxBytes / (1ull << 30)));
+    // The float matrix, and the solvers' per-patch vectors (in the mesh's estimate).
+    require_memory(full_matrix_bytes(n), mo.where,
+                   fmt::format("the full form-factor matrix of {} patches", n),
+                   "use method hierarchical or fewer patches");
     FormFactorOptions fo;
     fo.method = ff == "hemicube"  ? FormFactorMethod::kHemicube
                 : ff == "raycast" ? FormFactorMethod::kRaycast
@@ -260,6 +266,11 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
           rr.seconds, rr.iterations, rr.asymmetry_before, rr.row_error);
       stats_.form_factor_s += rr.seconds;
     }
+    if (const RowNormalisation rn = normalise_row_sums(F); rn.rows > 0)
+      log_warning(
+          "radiosity: {} form-factor rows summed above 1 (largest {:.4g}, form_factors {}; "
+          "analytic ones ignore occlusion) and were scaled to 1",
+          rn.rows, rn.largest, ff);
     for (float f : F.f) stats_.links += f != 0.0f;
     log_info("radiosity: {} form factors ({}) in {:.2f} s ({:.3g} per second, {} rays), {:.1f} MB",
              F.evaluations, ff, F.seconds, F.evaluations / std::max(F.seconds, 1e-9), F.rays,

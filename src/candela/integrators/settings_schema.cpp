@@ -115,6 +115,17 @@ bool setting_given(const Scene& scene, const std::string& integrator, const std:
   return it != scene.render.per_integrator.end() && it->second.values.count(key) > 0;
 }
 
+std::string setting_location(const Scene& scene, const std::string& integrator,
+                             const std::string& key) {
+  auto it = scene.render.per_integrator.find(integrator);
+  if (it != scene.render.per_integrator.end()) {
+    auto p = it->second.pointers.find(key);
+    if (p != it->second.pointers.end() && p->second.rfind("--set", 0) == 0) return p->second;
+  }
+  return fmt::format("{}: /render/{}/{}", scene.path.empty() ? "scene" : scene.path, integrator,
+                     key);
+}
+
 void apply_setting_override(Scene& scene, const std::string& assignment) {
   const auto eq = assignment.find('=');
   const auto dot = assignment.find('.');

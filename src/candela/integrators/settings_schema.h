@@ -87,6 +87,10 @@ std::string setting_string(const Scene& scene, const std::string& integrator,
                            const std::string& key);
 // True if the scene (or a --set override) gave this key explicitly.
 bool setting_given(const Scene& scene, const std::string& integrator, const std::string& key);
+// Where a setting came from, for messages: "--set NAME.KEY=VALUE" for an override, else
+// "FILE: /render/NAME/KEY" (the pointer it has or would have in the scene file).
+std::string setting_location(const Scene& scene, const std::string& integrator,
+                             const std::string& key);
 
 // Applies a command-line override "NAME.KEY=VALUE" (e.g. "local.shadows=true") to the scene,
 // checked against the schema. Throws InputError naming the valid choices.

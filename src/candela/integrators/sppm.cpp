@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "candela/core/error.h"
+#include "candela/core/memory_budget.h"
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/monte_carlo_setup.h"
@@ -59,6 +60,21 @@ void SppmIntegrator::prepare(const Scene& scene) {
         "sppm: light path expressions (--paths, --lpe) are not supported in scenes with "
         "participating media yet (no V event in photon paths)");
   expressions_ = lpe_.expressions.size();
+  {
+    // A pass keeps one contribution (pixel, expression, f Phi: 32 bytes, photon_pass) per photon
+    // event within a visible point's radius; at least one per photon is counted (more where
+    // visible points overlap: a lower bound). Per pixel: its state, the pass estimate, the
+    // photon pass's centre, radius and grid entry, and the expressions' sums.
+    const double pixels = static_cast<double>(scene.camera.width) * scene.camera.height;
+    const double per_pixel = sizeof(PixelState) + sizeof(Color) + sizeof(Vec3) + sizeof(double) +
+                             2.0 * sizeof(uint32_t) + 3.0 * sizeof(Color) * expressions_;
+    const double per_photon = 2.0 * sizeof(uint32_t) + sizeof(Color);
+    require_memory(static_cast<double>(photons_per_pass_) * per_photon + pixels * per_pixel,
+                   setting_location(scene, "sppm", "photons"),
+                   fmt::format("{} photons per pass and {:.0f} visible points", photons_per_pass_,
+                               pixels),
+                   "lower sppm.photons or the resolution");
+  }
   if (mc_.lights->empty()) log_warning("sppm: the scene has no lights; the image will be black");
   if (has_subsurface_dipole(scene)) {
     if (lpe_.automaton)

@@ -37,7 +37,8 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
         "{}",
         info->name, fmt::join(names, ", ")));
   }
-  result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height);
+  result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height,
+                                       scene.path + ": /camera/resolution");
   if (!scene.render.lpe_layers.empty()) {
     std::vector<std::string> names;
     for (const auto& [name, expression] : scene.render.lpe_layers) names.push_back(name);

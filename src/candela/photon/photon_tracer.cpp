@@ -88,19 +88,21 @@ lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, d
   return diffuse ? lpe::Event::kDiffuse : lpe::Event::kGlossy;
 }
 
-PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
-                             const std::atomic<bool>* cancel) {
-  PhotonMaps maps;
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<Photon> global, caustic, volume;
-  maps.global_emitted = trace_chunks(
-      c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton, cancel, &global,
+namespace {
+
+// Both maps' photons, unnormalised, into *global, *caustic, *volume; the emitted counts into
+// *maps.
+void trace_maps(const PhotonContext& c, const PhotonMapOptions& o,
+                const std::atomic<bool>* cancel, PhotonMaps* maps, std::vector<Photon>* global,
+                std::vector<Photon>* caustic, std::vector<Photon>* volume) {
+  maps->global_emitted = trace_chunks(
+      c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton, cancel, global,
       [&](const PhotonEvent& e, std::vector<Photon>& out) {
         if (!e.si.bsdf.is_delta_only() && e.depth <= o.global_max_depth)
           out.push_back(make_photon(e));
         return true;
       },
-      &volume,
+      volume,
       [&](const VolumePhotonEvent& e, std::vector<Photon>& out) {
         if (e.depth > 0 && e.depth <= o.max_depth - 1)
           out.push_back(Photon{glm::vec3(e.p), glm::vec3(e.wo), glm::vec3(0.0f), glm::vec3(e.power),
@@ -109,17 +111,53 @@ PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
       });
   // Caustic photons end at the first non-specular surface (stored there if they came through
   // one or more specular bounces).
-  maps.caustic_emitted = trace_chunks(
-      c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), o.automaton, cancel, &caustic,
+  maps->caustic_emitted = trace_chunks(
+      c, o.caustic_photons, o.max_depth, hash_combine(o.seed, 0xca), o.automaton, cancel, caustic,
       [&](const PhotonEvent& e, std::vector<Photon>& out) {
         if (e.si.bsdf.is_delta_only()) return true;
         if (e.caustic && e.depth <= o.max_depth - 1) out.push_back(make_photon(e));
         return false;
       },
-      &volume,
+      volume,
       [](const VolumePhotonEvent&, std::vector<Photon>&) {
         return false;  // a medium event ends L S+ D
       });
+}
+
+}  // namespace
+
+PhotonMapEstimate estimate_photon_maps(const PhotonContext& c, const PhotonMapOptions& o) {
+  // A pilot of a few thousand photons per map on seeds of its own (the maps' photons are not
+  // changed by it) gives the photons stored per photon emitted.
+  constexpr uint64_t kPilot = 4096;
+  PhotonMapOptions pilot = o;
+  pilot.global_photons = std::min(o.global_photons, kPilot);
+  pilot.caustic_photons = std::min(o.caustic_photons, kPilot);
+  pilot.seed = hash_combine(o.seed, 0x9170);
+  PhotonMaps counts;
+  std::vector<Photon> global, caustic, volume;
+  trace_maps(c, pilot, nullptr, &counts, &global, &caustic, &volume);
+  const auto per = [](size_t stored, uint64_t emitted) {
+    return emitted ? static_cast<double>(stored) / static_cast<double>(emitted) : 0.0;
+  };
+  PhotonMapEstimate e;
+  e.photons = per(global.size() + volume.size(), counts.global_emitted) *
+                  static_cast<double>(o.global_photons) +
+              per(caustic.size(), counts.caustic_emitted) * static_cast<double>(o.caustic_photons);
+  // The peak per stored photon: the chunks' vectors (grown by doubling, so up to twice their
+  // size) are concatenated into one, then PhotonMap copies it into the kd-tree's order beside
+  // the tree's positions (12 bytes in, 16 kept), its order (4) and its nodes (8 per 8 photons:
+  // photon_map.cpp, geometry/point_kd_tree.cpp).
+  e.bytes = e.photons * (4.0 * sizeof(Photon) + sizeof(glm::vec3) + 16.0 + 4.0 + 1.0);
+  return e;
+}
+
+PhotonMaps build_photon_maps(const PhotonContext& c, const PhotonMapOptions& o,
+                             const std::atomic<bool>* cancel) {
+  PhotonMaps maps;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<Photon> global, caustic, volume;
+  trace_maps(c, o, cancel, &maps, &global, &caustic, &volume);
   normalise(&global, maps.global_emitted);
   normalise(&caustic, maps.caustic_emitted);
   normalise(&volume, maps.global_emitted);

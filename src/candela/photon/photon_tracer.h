@@ -51,6 +51,15 @@ struct PhotonEvent {
 lpe::Event label_bounce(const Bsdf& bsdf, const Vec3& wo, const BsdfSample& s, double u,
                         Color* weight);
 
+// A photon's power is stored in float (Photon::power): a path whose power is not a finite float
+// in every channel (a light whose attenuation overflows float near it, an albedo far above 1
+// under Russian roulette, which keeps the weight w / min(1, max w) > 1) ends there, unstored,
+// rather than putting inf into the map (issue 17). Zero power also ends it (is_black).
+inline bool photon_power_usable(const Color& power) {
+  constexpr double kMax = std::numeric_limits<float>::max();
+  return power.r <= kMax && power.g <= kMax && power.b <= kMax && !is_black(power);
+}
+
 // The emitted sample that starts a photon path: a light picked by power, a point and a direction
 // on it, from five random numbers drawn in that order (surface and volume tracers alike).
 inline std::optional<EmissionSample> sample_photon_emission(const PhotonContext& c, Pcg32& rng) {
@@ -80,7 +89,7 @@ bool trace_photon_path(const PhotonContext& c, Pcg32& rng, int max_depth, Visit&
     const SurfaceInteraction si(c.scene, *hit, -ray.direction);
     if (depth == 0) power *= photon_attenuation(*e, hit->t);
     power *= si.transmittance(hit->t);
-    if (is_black(power)) break;
+    if (!photon_power_usable(power)) break;
     if (si.bsdf.is_black()) break;
     if (!visit(PhotonEvent{si, power, depth, caustic, state})) break;
     if (depth >= max_depth) break;
@@ -126,6 +135,15 @@ struct PhotonMaps {
   uint64_t global_emitted = 0, caustic_emitted = 0;
   double trace_s = 0.0, build_s = 0.0;
 };
+
+// The photons the maps of `options` will store (global, caustic and volume) and the peak bytes
+// of building them, from a pilot of a few thousand photons (photon_tracer.cpp): what
+// PhotonIntegrator checks against the memory available before build_photon_maps.
+struct PhotonMapEstimate {
+  double photons = 0.0;
+  double bytes = 0.0;
+};
+PhotonMapEstimate estimate_photon_maps(const PhotonContext& c, const PhotonMapOptions& options);
 
 // Traces both maps in parallel, deterministically for a seed (photon i draws from its own PCG
 // stream), and builds their kd-trees. Stops early, with the photons traced so far, if *cancel.

@@ -139,7 +139,7 @@ bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media,
       power *= f.weight;
       if (f.scattered) {
         if (first_segment) power *= photon_attenuation(*e, travelled + f.t);
-        if (is_black(power)) break;
+        if (!photon_power_usable(power)) break;
         const Vec3 x = ray.origin + ray.direction * f.t;
         if (!visit_volume(VolumePhotonEvent{x, -ray.direction, power, depth})) break;
         if (depth >= max_depth) break;
@@ -166,7 +166,7 @@ bool trace_photon_path_in_media(const PhotonContext& c, const SceneMedia& media,
     if (first_segment) power *= photon_attenuation(*e, travelled + hit->t);
     first_segment = false;
     power *= si.transmittance(hit->t);
-    if (is_black(power) || si.bsdf.is_black()) break;
+    if (!photon_power_usable(power) || si.bsdf.is_black()) break;
     if (!visit(PhotonEvent{si, power, depth, caustic, 0})) break;
     if (depth >= max_depth) break;
     const std::optional<BsdfBounce> b = si.sample_bsdf(rng, TransportMode::kImportance);

@@ -14,6 +14,7 @@
 #include <cmath>
 
 #include "candela/core/log.h"
+#include "candela/core/memory_budget.h"
 #include "candela/materials/opengl_coefficients.h"
 #include "candela/radiosity/patch_mesh.h"
 
@@ -346,13 +347,7 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
     // at least as many as asked when that is within a quarter more.
     const double want = std::max(1, options.patches);
     const auto count = [&](double target) {
-      double n = sphere_area / target;
-      for (double a : kept_areas) {
-        const auto [m, d] = grid_and_depth(a, target, options.max_grid);
-        const double side = static_cast<double>(m) * static_cast<double>(1L << d);
-        n += side * side;
-      }
-      return n;
+      return estimate_leaf_count(kept_areas, sphere_area, target, options.max_grid);
     };
     double target = total_area / want, best = target, best_error = kInfinity;
     double above = 0.0, above_n = kInfinity;
@@ -371,6 +366,11 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
     }
     target_area_ = above_n <= 1.25 * want ? above : best;
   }
+  // The memory of the patches before any is made (patch_lookup.cpp, mesh_bytes_per_leaf).
+  const double leaves = estimate_leaf_count(kept_areas, sphere_area, target_area_, options.max_grid);
+  require_memory(leaves * mesh_bytes_per_leaf(), options.where,
+                 fmt::format("{:.3g} radiosity patches", leaves),
+                 "lower radiosity.patches or raise radiosity.patch_area");
 
   // The patch scene: meshes as they are, spheres tessellated to about the patch size.
   side_offset_.assign(scene.shapes.size(), 0);

@@ -133,3 +133,26 @@ Vec2 PatchMesh::surface_uv(int surface, const Vec3& p) const {
 }
 
 }  // namespace candela
+
+namespace candela {
+
+double estimate_leaf_count(std::span<const double> surface_areas, double sphere_area, double target,
+                  int max_grid) {
+  double n = sphere_area / target;
+  for (double a : surface_areas) {
+    const auto [m, d] = grid_and_depth(a, target, max_grid);
+    const double side = static_cast<double>(m) * static_cast<double>(1L << d);
+    n += side * side;
+  }
+  return n;
+}
+
+double mesh_bytes_per_leaf() {
+  // A complete quadtree over the leaves has 4/3 as many elements, each with its reflectance and
+  // exitance; the leaf index; and the integrator's per-patch vectors (reflectance, emission,
+  // area, direct irradiance, coverage, the solution and the solvers' work vectors: about ten
+  // colours, integrators/radiosity.cpp, radiosity/solvers.cpp).
+  return 4.0 / 3.0 * (sizeof(Element) + 2.0 * sizeof(Color)) + sizeof(int) + 10.0 * sizeof(Color);
+}
+
+}  // namespace candela

@@ -19,6 +19,7 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -81,6 +82,8 @@ struct MeshingOptions {
   double patch_area = 0.0;  // > 0: leaves at most this large
   int patches = 2000;       // else: about this many leaves over all surfaces
   int max_grid = 16;        // largest m of the root grid
+  // The setting that sized the patches, for the memory check's message (core/memory_budget.h).
+  std::string where = "/render/radiosity/patches";
 };
 
 class PatchMesh {
@@ -147,5 +150,11 @@ Vec2 frame_coordinates(const Vec3& origin, const Vec3& e1, const Vec3& e2, const
 // side count n = m 2^d is the smallest >= ceil(sqrt(area / target)) with m <= max_grid, unless a
 // deeper tree (smaller m) costs at most 1/8 more leaves per side.
 std::pair<int, int> grid_and_depth(double area, double target, int max_grid);
+// The leaves PatchMesh makes of surfaces of these areas and spheres of this total area at a
+// target patch area (as a double: it may be far more than an int holds).
+double estimate_leaf_count(std::span<const double> surface_areas, double sphere_area, double target,
+                           int max_grid);
+// The bytes per leaf of a PatchMesh and the integrator's per-patch state (patch_lookup.cpp).
+double mesh_bytes_per_leaf();
 
 }  // namespace candela

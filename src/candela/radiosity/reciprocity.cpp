@@ -90,3 +90,21 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
 }
 
 }  // namespace candela
+
+namespace candela {
+
+RowNormalisation normalise_row_sums(FormFactorMatrix& F, double tolerance) {
+  RowNormalisation r;
+  const size_t n = static_cast<size_t>(F.n);
+  for (size_t i = 0; i < n; ++i) {
+    const double sum = F.row_sum(static_cast<int>(i));
+    r.largest = std::max(r.largest, sum);
+    if (!(sum > 1.0 + tolerance)) continue;
+    ++r.rows;
+    const float scale = static_cast<float>(1.0 / sum);
+    for (size_t k = 0; k < n; ++k) F.f[i * n + k] *= scale;
+  }
+  return r;
+}
+
+}  // namespace candela

@@ -43,3 +43,19 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
 double reciprocity_error(const FormFactorMatrix& F, std::span<const double> area);
 
 }  // namespace candela
+
+namespace candela {
+
+// Rows whose sum exceeds 1: sum_j F_ij <= 1 holds for every patch (the fractions of its power
+// that reach the others; 1 in a closed environment, Cohen & Wallace 1993 section 4.2), but
+// analytic form factors ignore occlusion (chapter 4.9: the unoccluded polygon-to-polygon
+// formula), so a row behind an occluder can sum well above 1, and with reflectance near 1 the
+// system B = E + rho F B has no bounded solution (the solvers diverge). Each row with a sum above
+// 1 + tolerance is scaled to sum 1; tolerance leaves the float rounding of a row that sums to 1.
+struct RowNormalisation {
+  int rows = 0;            // rows scaled
+  double largest = 0.0;    // the largest row sum before
+};
+RowNormalisation normalise_row_sums(FormFactorMatrix& F, double tolerance = 1e-3);
+
+}  // namespace candela

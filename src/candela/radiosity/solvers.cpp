@@ -5,6 +5,7 @@
 
 #include <chrono>
 
+#include "candela/core/error.h"
 #include "candela/core/log.h"
 
 namespace candela {
@@ -38,6 +39,18 @@ void transpose(FormFactorMatrix& F) {
         for (size_t k = std::max(bj * kBlock, i + 1); k < std::min(n, (bj + 1) * kBlock); ++k)
           std::swap(F.f[i * n + k], F.f[k * n + i]);
   });
+}
+
+// Stops a solve whose iterate is no longer finite or has grown past any bounded solution: with
+// row sums <= 1 and rho <= 1 - r, |B| <= max E / r (Cohen & Wallace 1993 section 5.3, the
+// convergence of Jacobi and Gauss-Seidel for a diagonally dominant system); 1e15 times the
+// emission means that bound is gone (a row sum above 1, rho = 1 in a closed room).
+void check_divergence(double max_b, double max_e, const char* solver, uint64_t step) {
+  if (max_b <= 1e15 * std::max(max_e, 1e-300)) return;
+  throw InputError(fmt::format(
+      "radiosity: the {} solution diverges (radiosity {:.3g} after {} steps, emission at most "
+      "{:.3g}): the form factors' rows or the reflectances make the system unsolvable",
+      solver, max_b, step, max_e));
 }
 
 }  // namespace
@@ -82,6 +95,7 @@ SolveResult solve_radiosity(FormFactorMatrix& F, std::span<const Color> E,
     return result;
   }
   const double tol = options.tolerance;
+  const double max_e = max_channel(E);
   if (options.kind == SolverKind::kJacobi) {
     std::vector<Color> next(n);
     for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
@@ -93,12 +107,15 @@ SolveResult solve_radiosity(FormFactorMatrix& F, std::span<const Color> E,
       B.swap(next);
       // next - B_old is the residual of B_old; report the residual of the new B below.
       const double scale = max_channel(B);
+      check_divergence(scale, max_e, "jacobi", static_cast<uint64_t>(result.iterations));
       if (change <= tol * scale) break;
     }
     result.iterations = std::min(result.iterations, options.max_iterations);
   } else if (options.kind == SolverKind::kGaussSeidel) {
     for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
       for (size_t i = 0; i < n; ++i) B[i] = E[i] + rho[i] * gather_row(F, i, B);
+      check_divergence(max_channel(B), max_e, "gauss_seidel",
+                       static_cast<uint64_t>(result.iterations));
       if (relative_residual(F, E, rho, B) <= tol) break;
     }
     result.iterations = std::min(result.iterations, options.max_iterations);
@@ -122,6 +139,7 @@ SolveResult solve_radiosity(FormFactorMatrix& F, std::span<const Color> E,
         worst = std::max(worst, max_component(glm::abs(unshot[i])));
         scale = std::max(scale, max_component(B[i]));
       }
+      check_divergence(std::max(scale, worst), max_e, "shooting", shots);
       if (worst <= tol * scale || shots >= max_shots || best_power <= 0.0) break;
       const Color shoot = unshot[best];
       unshot[best] = Color(0.0);

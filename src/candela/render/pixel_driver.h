@@ -70,9 +70,14 @@ struct PixelDriverResult {
   uint64_t invalid_samples = 0;  // replaced by black
 };
 
-// The policy on a bad sample: usable if finite and non-negative in every channel.
+// The policy on a bad sample: usable if finite and non-negative in every channel, and at most
+// kMaxSampleValue: the film is written in float (largest 3.4e38), and so is its variance layer,
+// which squares the samples, so a sample above (3.4e38)^(1/2) = 1.8e19 would write inf there;
+// 1e18 is that with margin (issue 17: a value finite in double must not become inf in float).
+inline constexpr double kMaxSampleValue = 1e18;
 inline bool valid_sample(const Color& c) {
-  return is_finite(c) && c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0;
+  return c.r >= 0.0 && c.g >= 0.0 && c.b >= 0.0 && c.r <= kMaxSampleValue &&
+         c.g <= kMaxSampleValue && c.b <= kMaxSampleValue;
 }
 
 // Makes sample `pass` of pixel (x, y): its camera ray, and its stream. (Inline,

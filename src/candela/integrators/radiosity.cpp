@@ -241,7 +241,7 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
           full_matrix_bytes(n) / (1ull << 30), n, kFullMatrixMaxBytes / (1ull << 30)));
     // The float matrix, and the solvers' per-patch vectors (in the mesh's estimate).
     require_memory(full_matrix_bytes(n), mo.where,
-                   fmt::format("the full form-factor matrix of {} patches", n),
+                   fmt::format("the {:.3g} form factors of the full matrix of {} patches", double(n) * n, n),
                    "use method hierarchical or fewer patches");
     FormFactorOptions fo;
     fo.method = ff == "hemicube"  ? FormFactorMethod::kHemicube

@@ -284,7 +284,10 @@ void SppmIntegrator::render(Film& film, RenderControl& control) {
         for (size_t i = 0; i < expressions_; ++i) phi[i] = Color(0.0);
         const double passes = static_cast<double>(pass + 1);
         const double density = inv_emitted / (kPi * p.radius * p.radius);
-        const auto finite = [](const Color& c) { return is_finite(c) ? c : Color(0.0); };
+        // The bad-sample policy's bound (render/pixel_driver.h): nothing inf in the float film.
+        const auto finite = [](const Color& c) {
+          return is_finite(c) && max_component(glm::abs(c)) <= kMaxSampleValue ? c : Color(0.0);
+        };
         Color L = p.direct / passes + p.tau * density;
         if (media_active_) L += update_volume(p, inv_emitted);
         if (lpe_.filter_paths) {

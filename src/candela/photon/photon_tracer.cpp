@@ -144,11 +144,12 @@ PhotonMapEstimate estimate_photon_maps(const PhotonContext& c, const PhotonMapOp
   e.photons = per(global.size() + volume.size(), counts.global_emitted) *
                   static_cast<double>(o.global_photons) +
               per(caustic.size(), counts.caustic_emitted) * static_cast<double>(o.caustic_photons);
-  // The peak per stored photon: the chunks' vectors (grown by doubling, so up to twice their
-  // size) are concatenated into one, then PhotonMap copies it into the kd-tree's order beside
-  // the tree's positions (12 bytes in, 16 kept), its order (4) and its nodes (8 per 8 photons:
-  // photon_map.cpp, geometry/point_kd_tree.cpp).
-  e.bytes = e.photons * (4.0 * sizeof(Photon) + sizeof(glm::vec3) + 16.0 + 4.0 + 1.0);
+  // The peak per stored photon is while PhotonMap is built: the traced vector and its copy in
+  // the kd-tree's order, the tree's input positions (12 bytes), its points (16), the order (4)
+  // and its nodes (8 per 8 photons: photon_map.cpp, geometry/point_kd_tree.cpp); concatenating
+  // the chunks before it peaks at about as much. Measured: 477 MB for 3.67M photons on the
+  // Cornell box, 130 bytes each, against 145 here.
+  e.bytes = e.photons * (2.0 * sizeof(Photon) + sizeof(glm::vec3) + 16.0 + 4.0 + 1.0);
   return e;
 }
 

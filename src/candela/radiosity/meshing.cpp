@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/memory_budget.h"
 #include "candela/materials/opengl_coefficients.h"
@@ -340,6 +341,10 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
   }
   for (double a : kept_areas) total_area += a;
   total_area += sphere_area;
+  if (!std::isfinite(total_area))
+    throw InputError(fmt::format(
+        "{}: the surfaces' total area is {} (a shape too large): no patch size covers it",
+        options.where, total_area));
   target_area_ = options.patch_area;
   if (!(target_area_ > 0.0)) {
     // `patches`: leaves per side are rounded up per surface, so total area / patches gives more

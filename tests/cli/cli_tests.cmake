@@ -20,3 +20,13 @@ foreach(case screenshot_matches_gl orbit_light_moves_the_lit_spot cpu_render_mat
                    $<TARGET_FILE:candela_cli> ${case})
   set_tests_properties(view.${case} PROPERTIES LABELS "gl;viewer" TIMEOUT 120 RESOURCE_LOCK xvfb)
 endforeach()
+
+# Issue 17, the renderer's side (tests/cli/robust_test.sh): memory refused before allocating,
+# finite images from hostile values.
+foreach(case memory_photon memory_sppm memory_radiosity_patches memory_radiosity_patch_area
+        memory_radiosity_matrix memory_film huge_emissive_sphere point_light_overflow
+        photon_power_overflow radiosity_analytic_full)
+  add_test(NAME cli.robust.${case}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/robust_test.sh $<TARGET_FILE:candela_cli> ${case})
+  set_tests_properties(cli.robust.${case} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()

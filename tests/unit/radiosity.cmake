@@ -3,4 +3,6 @@
 candela_add_test(radiosity_unit_test
   ${CMAKE_CURRENT_LIST_DIR}/radiosity_mesh_test.cpp
   ${CMAKE_CURRENT_LIST_DIR}/radiosity_form_factor_test.cpp
-  ${CMAKE_CURRENT_LIST_DIR}/radiosity_solver_test.cpp)
+  ${CMAKE_CURRENT_LIST_DIR}/radiosity_solver_test.cpp
+  # Issue 17: memory estimates, untraceable rays, finite photon power, solvable systems.
+  ${CMAKE_CURRENT_LIST_DIR}/robustness_test.cpp)

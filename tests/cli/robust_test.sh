@@ -1,0 +1,90 @@
+#!/usr/bin/env bash
+# Issue 17, the renderer's side, through the CLI: settings that need far more memory than is
+# available are refused before allocating (exit 1, the setting's JSON pointer and the estimate;
+# CANDELA_MEMORY_LIMIT_BYTES makes "100 times too large" deterministic), and hostile values
+# inside the load-time limits render finite images.
+# Usage: robust_test.sh PATH/TO/candela TEST_NAME
+set -u
+bin=$1
+name=$2
+here=$(cd "$(dirname "$0")" && pwd)
+cornell=$here/../../scenes/cornell_box.json
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+
+# The Cornell box at 16 x 16 with one change (Python on the parsed scene s), as $dir/s.json.
+variant() {
+  python3 -c "import json,sys; s=json.load(open('$cornell')); s['camera']['resolution']=[16,16]; exec(sys.argv[1]); json.dump(s, open('$dir/s.json','w'))" "$1"
+}
+
+# refused LIMIT PATTERN... -- ARGS: with CANDELA_MEMORY_LIMIT_BYTES=LIMIT, candela ARGS exits 1
+# at once with one line holding every PATTERN.
+refused() {
+  local limit=$1; shift
+  local patterns=()
+  while [ "$1" != "--" ]; do patterns+=("$1"); shift; done
+  shift
+  CANDELA_MEMORY_LIMIT_BYTES=$limit "$bin" "$@" -q > "$dir/out.txt" 2>&1
+  local got=$?
+  [ "$got" = 1 ] || fail "exit status $got, expected 1: $(cat "$dir/out.txt")"
+  for p in "${patterns[@]}" "need about" "available"; do
+    grep -qF -- "$p" "$dir/out.txt" || fail "output lacks '$p': $(cat "$dir/out.txt")"
+  done
+  [ "$(grep -c . "$dir/out.txt")" -le 3 ] || fail "more than one error line: $(cat "$dir/out.txt")"
+}
+
+# finite ARGS: candela ARGS -o $dir/o.pfm exits 0 and every value of the image is finite.
+finite() {
+  "$bin" render "$@" -q -o "$dir/o.pfm" > "$dir/out.txt" 2>&1 || fail "exit $?: $(cat "$dir/out.txt")"
+  python3 - "$dir/o.pfm" <<'PY' || fail "non-finite image ($*): $(cat "$dir/out.txt")"
+import math, struct, sys
+with open(sys.argv[1], 'rb') as f:
+    f.readline(); f.readline(); scale = float(f.readline()); raw = f.read()
+v = struct.unpack(('<' if scale < 0 else '>') + 'f' * (len(raw) // 4), raw)
+sys.exit(0 if all(math.isfinite(x) for x in v) else 1)
+PY
+}
+
+case $name in
+  memory_photon)  # about 2 x 10^6 photons stored x 145 bytes: 100 times the limit
+    variant "s['render']['photon'] = {'count': 1e6, 'caustic_count': 0}"
+    refused 2.5e6 "s.json: /render/photon/count" "photons stored" -- render "$dir/s.json" -i photon -o "$dir/o.png" ;;
+  memory_sppm)  # 10^6 photons per pass x 32 bytes
+    variant "s['render']['sppm'] = {'photons': 1e6}"
+    refused 3.2e5 "s.json: /render/sppm/photons" "photons per pass" -- render "$dir/s.json" -i sppm -o "$dir/o.png" ;;
+  memory_radiosity_patches)  # 10^6 patches x about 500 bytes
+    variant "s['render']['radiosity'] = {'patches': 1e6}"
+    refused 5e6 "s.json: /render/radiosity/patches" "radiosity patches" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
+  memory_radiosity_patch_area)  # 10^13 patches: beyond any machine, no limit needed
+    variant "s['render']['radiosity'] = {'patch_area': 1e-300}"
+    refused "" "s.json: /render/radiosity/patch_area" "radiosity patches" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
+  memory_radiosity_matrix)  # 1.3 x 10^4 patches: a 680 MB matrix, a 7 MB mesh
+    variant "s['render']['radiosity'] = {'patches': 13000, 'method': 'full'}"
+    refused 6.8e6 "s.json: /render/radiosity/patches" "form factors of the full matrix" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
+  memory_film)  # 1000 x 1000 pixels x 68 bytes
+    variant "pass"
+    refused 6.8e5 "s.json: /camera/resolution" "1000 x 1000 film" -- render "$dir/s.json" --resolution 1000,1000 -o "$dir/o.png" ;;
+  huge_emissive_sphere)  # NaN in local and whitted before
+    variant "s['shapes'].append({'type': 'sphere', 'center': [0, 1, 0], 'radius': 1e200, 'material': 'light'})"
+    for i in local whitted; do finite "$dir/s.json" -i $i --spp 2; done ;;
+  point_light_overflow)  # attenuation [1e-300, 0, 0]: f(d) = 1e300, inf in float
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [1e-300, 0, 0]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}; s['render']['sppm'] = {'photons': 20000}; s['render']['radiosity'] = {'patches': 150, 'indirect_rays': 16}"
+    for i in local whitted path photon sppm radiosity; do finite "$dir/s.json" -i $i --spp 2; done
+    grep -qF "replaced by black" "$dir/out.txt" || fail "no bad-sample count: $(cat "$dir/out.txt")" ;;
+  photon_power_overflow)  # albedo 1e12, attenuation [0, 0, 1e-300] (photon), albedo 2^53+1 (sppm)
+    variant "s['materials']['white']['albedo'] = [1e12, 0.7, 0.7]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
+    finite "$dir/s.json" -i photon --spp 1
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [0, 0, 1e-300]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
+    finite "$dir/s.json" -i photon --spp 1
+    variant "s['materials']['white']['albedo'] = [2**53 + 1, 0.7, 0.7]; s['render']['sppm'] = {'photons': 20000}"
+    finite "$dir/s.json" -i sppm --spp 2 ;;
+  radiosity_analytic_full)  # unoccluded analytic rows above 1 diverged (2.9e143 W, inf)
+    variant "s['render']['radiosity'] = {'method': 'full', 'form_factors': 'analytic', 'reciprocal': False, 'patches': 150}"
+    for solver in jacobi shooting gauss_seidel; do
+      finite "$dir/s.json" -i radiosity --spp 1 --set radiosity.solver=$solver
+      grep -qF "form-factor rows summed above 1" "$dir/out.txt" || fail "no row warning: $(cat "$dir/out.txt")"
+    done ;;
+  *) fail "unknown test $name" ;;
+esac
+echo PASS

@@ -59,9 +59,9 @@ case $name in
   memory_radiosity_patch_area)  # 10^13 patches: beyond any machine, no limit needed
     variant "s['render']['radiosity'] = {'patch_area': 1e-300}"
     refused "" "s.json: /render/radiosity/patch_area" "radiosity patches" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
-  memory_radiosity_matrix)  # 1.5 x 10^4 patches: a 900 MB matrix, an 8 MB mesh
+  memory_radiosity_matrix)  # 1.77 x 10^4 patches: a 1.25 GB matrix, a 9 MB mesh
     variant "s['render']['radiosity'] = {'patches': 15000, 'method': 'full'}"
-    refused 9e6 "s.json: /render/radiosity/patches" "form factors of the full matrix" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
+    refused 1.2e7 "s.json: /render/radiosity/patches" "form factors of the full matrix" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
   memory_film)  # 1000 x 1000 pixels x 68 bytes
     variant "pass"
     refused 6.8e5 "s.json: /camera/resolution" "1000 x 1000 film" -- render "$dir/s.json" --resolution 1000,1000 -o "$dir/o.png" ;;

@@ -82,8 +82,8 @@ void require_memory(double bytes, const std::string& where, const std::string& w
   const double available = available_memory_bytes();
   // !(<=): a NaN estimate (a count that overflowed) is refused too.
   if (bytes <= available) return;
-  throw InputError(fmt::format("{}: {} need about {}; this machine has {} available{}", where,
-                               what, format_bytes(bytes), format_bytes(available),
+  throw InputError(fmt::format("{}: {} need about {}; this machine has {} available{}", where, what,
+                               format_bytes(bytes), format_bytes(available),
                                hint.empty() ? "" : " (" + hint + ")"));
 }
 

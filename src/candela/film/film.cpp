@@ -18,7 +18,8 @@ namespace {
 size_t checked_pixel_count(int width, int height, const std::string& where) {
   CANDELA_CHECK(width > 0 && height > 0);
   require_memory(Film::bytes_needed(width, height, 0, false), where,
-                 fmt::format("the pixels of a {} x {} film", width, height), "lower the resolution");
+                 fmt::format("the pixels of a {} x {} film", width, height),
+                 "lower the resolution");
   return static_cast<size_t>(width) * static_cast<size_t>(height);
 }
 
@@ -44,16 +45,18 @@ Film::Film(int width, int height, std::string where)
 void Film::enable_aovs() {
   if (aovs_.size() != 0) return;
   const size_t layers = layer_names_.size();
-  require_memory(bytes_needed(width_, height_, layers, true), where_,
-                 fmt::format("the pixels of a {} x {} film with AOVs and {} layers", width_, height_, layers),
-                 "lower the resolution");
+  require_memory(
+      bytes_needed(width_, height_, layers, true), where_,
+      fmt::format("the pixels of a {} x {} film with AOVs and {} layers", width_, height_, layers),
+      "lower the resolution");
   aovs_ = LargeBuffer<Aov>(pixels_.size());
 }
 
 void Film::enable_layers(std::vector<std::string> names) {
-  require_memory(bytes_needed(width_, height_, names.size(), has_aovs()), where_,
-                 fmt::format("the pixels of a {} x {} film with {} layers", width_, height_, names.size()),
-                 "lower the resolution or use fewer --lpe layers");
+  require_memory(
+      bytes_needed(width_, height_, names.size(), has_aovs()), where_,
+      fmt::format("the pixels of a {} x {} film with {} layers", width_, height_, names.size()),
+      "lower the resolution or use fewer --lpe layers");
   layer_names_ = std::move(names);
   layers_ = LargeBuffer<Color>(layer_names_.empty() ? 0 : pixels_.size() * layer_names_.size());
 }

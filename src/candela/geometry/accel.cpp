@@ -155,6 +155,13 @@ void set_lane(RTCRayHit16& rh, int i, const Ray& ray) {
   rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
 }
 
+// Counts a ray that is not traceable (ray.h) instead of tracing it.
+bool refused(const Ray& ray, std::atomic<uint64_t>& count) {
+  if (traceable(ray)) return false;
+  ++count;
+  return true;
+}
+
 // Fills a 16-wide packet from rays[0, count) and traces it; lanes >= count and rays that are not
 // traceable (ray.h) are inactive (a miss). Returns how many were not traceable.
 int trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
@@ -261,9 +268,9 @@ void refine_triangle(const Ray& ray, const TriangleMeshShape& mesh, unsigned pri
 struct Accel::Impl {
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
-  std::vector<RTCScene> object_scenes;  // by Scene::objects index; null if never instanced
-  std::vector<InstanceXf> instances;    // by Scene::instances index
-  unsigned first_instance = 0;          // Embree geometry id of instance 0 (= shape count)
+  std::vector<RTCScene> object_scenes;        // by Scene::objects index; null if never instanced
+  std::vector<InstanceXf> instances;          // by Scene::instances index
+  unsigned first_instance = 0;                // Embree geometry id of instance 0 (= shape count)
   mutable std::atomic<uint64_t> untraced{0};  // rays refused by traceable() (ray.h)
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
@@ -336,9 +343,10 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
 
 Accel::~Accel() {
   if (const uint64_t n = impl_->untraced.load())
-    log_warning("{} rays with a non-finite or too large origin, direction or range (beyond "
-                "1.8e18) were not traced",
-                n);
+    log_warning(
+        "{} rays with a non-finite or too large (above 1.8e18) origin or direction "
+        "were not traced",
+        n);
 }
 
 Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
@@ -378,10 +386,7 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
 }
 
 std::optional<Hit> Accel::intersect(const Ray& ray) const {
-  if (!traceable(ray)) {
-    ++impl_->untraced;
-    return std::nullopt;
-  }
+  if (refused(ray, impl_->untraced)) return std::nullopt;
   ExactContext context = impl_->context(&ray);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -394,10 +399,7 @@ std::optional<Hit> Accel::intersect(const Ray& ray) const {
 }
 
 bool Accel::occluded(const Ray& ray) const {
-  if (!traceable(ray)) {
-    ++impl_->untraced;
-    return true;
-  }
+  if (refused(ray, impl_->untraced)) return true;
   ExactContext context = impl_->context(&ray);
   RTCRay r;
   set_ray(r, ray);
@@ -425,10 +427,7 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
 }
 
 float Accel::raw_intersect(const Ray& ray) const {
-  if (!traceable(ray)) {
-    ++impl_->untraced;
-    return kFloatInf;
-  }
+  if (refused(ray, impl_->untraced)) return kFloatInf;
   ExactContext context = impl_->context(nullptr);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -440,8 +439,8 @@ float Accel::raw_intersect(const Ray& ray) const {
 
 void Accel::raw_intersect16(const Ray* rays, float* t_out, int count) const {
   RTCRayHit16 rh;
-  impl_->untraced += static_cast<uint64_t>(
-      trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false));
+  impl_->untraced +=
+      static_cast<uint64_t>(trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false));
   for (int i = 0; i < count; ++i)
     t_out[i] = rh.hit.geomID[i] == RTC_INVALID_GEOMETRY_ID ? kFloatInf : rh.ray.tfar[i];
 }

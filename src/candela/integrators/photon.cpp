@@ -7,8 +7,8 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
-#include "candela/core/parallel.h"
 #include "candela/core/memory_budget.h"
+#include "candela/core/parallel.h"
 #include "candela/integrators/dipole_settings.h"
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/integrators/opengl_fog.h"

@@ -240,9 +240,10 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
           "GiB); use method hierarchical or fewer patches",
           full_matrix_bytes(n) / (1ull << 30), n, kFullMatrixMaxBytes / (1ull << 30)));
     // The float matrix, and the solvers' per-patch vectors (in the mesh's estimate).
-    require_memory(full_matrix_bytes(n), mo.where,
-                   fmt::format("the {:.3g} form factors of the full matrix of {} patches", double(n) * n, n),
-                   "use method hierarchical or fewer patches");
+    require_memory(
+        full_matrix_bytes(n), mo.where,
+        fmt::format("the {:.3g} form factors of the full matrix of {} patches", double(n) * n, n),
+        "use method hierarchical or fewer patches");
     FormFactorOptions fo;
     fo.method = ff == "hemicube"  ? FormFactorMethod::kHemicube
                 : ff == "raycast" ? FormFactorMethod::kRaycast

@@ -8,8 +8,8 @@
 #include <limits>
 
 #include "candela/core/error.h"
-#include "candela/core/memory_budget.h"
 #include "candela/core/log.h"
+#include "candela/core/memory_budget.h"
 #include "candela/core/parallel.h"
 #include "candela/integrators/monte_carlo_setup.h"
 #include "candela/integrators/opengl_fog.h"
@@ -69,11 +69,11 @@ void SppmIntegrator::prepare(const Scene& scene) {
     const double per_pixel = sizeof(PixelState) + sizeof(Color) + sizeof(Vec3) + sizeof(double) +
                              2.0 * sizeof(uint32_t) + 3.0 * sizeof(Color) * expressions_;
     const double per_photon = 2.0 * sizeof(uint32_t) + sizeof(Color);
-    require_memory(static_cast<double>(photons_per_pass_) * per_photon + pixels * per_pixel,
-                   setting_location(scene, "sppm", "photons"),
-                   fmt::format("{} photons per pass and {:.0f} visible points", photons_per_pass_,
-                               pixels),
-                   "lower sppm.photons or the resolution");
+    require_memory(
+        static_cast<double>(photons_per_pass_) * per_photon + pixels * per_pixel,
+        setting_location(scene, "sppm", "photons"),
+        fmt::format("{} photons per pass and {:.0f} visible points", photons_per_pass_, pixels),
+        "lower sppm.photons or the resolution");
   }
   if (mc_.lights->empty()) log_warning("sppm: the scene has no lights; the image will be black");
   if (has_subsurface_dipole(scene)) {

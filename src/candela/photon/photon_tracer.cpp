@@ -92,9 +92,9 @@ namespace {
 
 // Both maps' photons, unnormalised, into *global, *caustic, *volume; the emitted counts into
 // *maps.
-void trace_maps(const PhotonContext& c, const PhotonMapOptions& o,
-                const std::atomic<bool>* cancel, PhotonMaps* maps, std::vector<Photon>* global,
-                std::vector<Photon>* caustic, std::vector<Photon>* volume) {
+void trace_maps(const PhotonContext& c, const PhotonMapOptions& o, const std::atomic<bool>* cancel,
+                PhotonMaps* maps, std::vector<Photon>* global, std::vector<Photon>* caustic,
+                std::vector<Photon>* volume) {
   maps->global_emitted = trace_chunks(
       c, o.global_photons, o.max_depth, hash_combine(o.seed, 0x91), o.automaton, cancel, global,
       [&](const PhotonEvent& e, std::vector<Photon>& out) {

@@ -372,7 +372,8 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
     target_area_ = above_n <= 1.25 * want ? above : best;
   }
   // The memory of the patches before any is made (patch_lookup.cpp, mesh_bytes_per_leaf).
-  const double leaves = estimate_leaf_count(kept_areas, sphere_area, target_area_, options.max_grid);
+  const double leaves =
+      estimate_leaf_count(kept_areas, sphere_area, target_area_, options.max_grid);
   require_memory(leaves * mesh_bytes_per_leaf(), options.where,
                  fmt::format("{:.3g} radiosity patches", leaves),
                  "lower radiosity.patches or raise radiosity.patch_area");

@@ -137,7 +137,7 @@ Vec2 PatchMesh::surface_uv(int surface, const Vec3& p) const {
 namespace candela {
 
 double estimate_leaf_count(std::span<const double> surface_areas, double sphere_area, double target,
-                  int max_grid) {
+                           int max_grid) {
   double n = sphere_area / target;
   for (double a : surface_areas) {
     const auto [m, d] = grid_and_depth(a, target, max_grid);

@@ -53,8 +53,8 @@ namespace candela {
 // system B = E + rho F B has no bounded solution (the solvers diverge). Each row with a sum above
 // 1 + tolerance is scaled to sum 1; tolerance leaves the float rounding of a row that sums to 1.
 struct RowNormalisation {
-  int rows = 0;            // rows scaled
-  double largest = 0.0;    // the largest row sum before
+  int rows = 0;          // rows scaled
+  double largest = 0.0;  // the largest row sum before
 };
 RowNormalisation normalise_row_sums(FormFactorMatrix& F, double tolerance = 1e-3);
 

@@ -6,8 +6,9 @@ namespace candela {
 
 void report_invalid_samples(const char* integrator, uint64_t invalid) {
   if (invalid)
-    log_warning("{}: {} sample(s) were NaN, infinite, negative or above 1e18; they were replaced by black",
-                integrator, invalid);
+    log_warning(
+        "{}: {} sample(s) were NaN, infinite, negative or above 1e18; they were replaced by black",
+        integrator, invalid);
 }
 
 }  // namespace candela

@@ -85,6 +85,12 @@ case $name in
       finite "$dir/s.json" -i radiosity --spp 1 --set radiosity.solver=$solver
       grep -qF "form-factor rows summed above 1" "$dir/out.txt" || fail "no row warning: $(cat "$dir/out.txt")"
     done ;;
+  untraceable_rays)  # a camera at 2^63: Embree asserted ray.valid() (SIGABRT) before
+    variant "s['camera']['position'] = [2.0**63, 1, 6.8]"
+    for i in local whitted path; do
+      finite "$dir/s.json" -i $i --spp 1
+      grep -qF "were not traced" "$dir/out.txt" || fail "no untraced count: $(cat "$dir/out.txt")"
+    done ;;
   *) fail "unknown test $name" ;;
 esac
 echo PASS

@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/core/memory_budget.h"
 #include "candela/materials/opengl_coefficients.h"
 #include "candela/radiosity/patch_mesh.h"
 
@@ -339,6 +341,10 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
   }
   for (double a : kept_areas) total_area += a;
   total_area += sphere_area;
+  if (!std::isfinite(total_area))
+    throw InputError(fmt::format(
+        "{}: the surfaces' total area is {} (a shape too large): no patch size covers it",
+        options.where, total_area));
   target_area_ = options.patch_area;
   if (!(target_area_ > 0.0)) {
     // `patches`: leaves per side are rounded up per surface, so total area / patches gives more
@@ -346,13 +352,7 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
     // at least as many as asked when that is within a quarter more.
     const double want = std::max(1, options.patches);
     const auto count = [&](double target) {
-      double n = sphere_area / target;
-      for (double a : kept_areas) {
-        const auto [m, d] = grid_and_depth(a, target, options.max_grid);
-        const double side = static_cast<double>(m) * static_cast<double>(1L << d);
-        n += side * side;
-      }
-      return n;
+      return estimate_leaf_count(kept_areas, sphere_area, target, options.max_grid);
     };
     double target = total_area / want, best = target, best_error = kInfinity;
     double above = 0.0, above_n = kInfinity;
@@ -371,6 +371,12 @@ PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_
     }
     target_area_ = above_n <= 1.25 * want ? above : best;
   }
+  // The memory of the patches before any is made (patch_lookup.cpp, mesh_bytes_per_leaf).
+  const double leaves =
+      estimate_leaf_count(kept_areas, sphere_area, target_area_, options.max_grid);
+  require_memory(leaves * mesh_bytes_per_leaf(), options.where,
+                 fmt::format("{:.3g} radiosity patches", leaves),
+                 "lower radiosity.patches or raise radiosity.patch_area");
 
   // The patch scene: meshes as they are, spheres tessellated to about the patch size.
   side_offset_.assign(scene.shapes.size(), 0);

@@ -25,7 +25,7 @@ namespace {
 class Inflater {
  public:
   Inflater(const std::string& data, std::size_t offset, std::string where)
-      : data_(data), where_(std::move(where)) {
+      : where_(std::move(where)) {
     std::memset(&z_, 0, sizeof(z_));
     if (inflateInit(&z_) != Z_OK) fail("zlib initialisation failed");
     z_.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data.data() + offset));
@@ -67,7 +67,6 @@ class Inflater {
   }
 
  private:
-  const std::string& data_;
   std::string where_;
   z_stream z_;
 };

@@ -40,13 +40,14 @@ export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 one() {
   local t=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   mkdir -p "$corpus" "$crashes"
+  touch "$build/fuzz-$t.start"
   "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" \
     > "$build/fuzz-$t.log" 2>&1 || true
   local execs cov found
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$build/fuzz-$t.log" | tail -1 | cut -d' ' -f2)
-  found=$(find "$crashes" -type f | wc -l)
+  found=$(find "$crashes" -type f -newer "$build/fuzz-$t.start" | wc -l)  # this run's
   printf 'fuzz %-11s %5ss  executions %10s  coverage %6s  crashes %s%s\n' "$t" "$seconds" \
     "${execs:-?}" "${cov:-?}" "$found" "$([ "$found" = 0 ] || echo " ($crashes; log $build/fuzz-$t.log)")"
 }

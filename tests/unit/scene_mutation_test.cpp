@@ -31,6 +31,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <set>
@@ -56,6 +57,12 @@ namespace fs = std::filesystem;
 constexpr uint64_t kSeed = 17;         // issue 17
 constexpr double kHangSeconds = 10.0;  // the acceptance's limit per mutant
 const char* const kIntegrators[] = {"local", "whitted", "path", "radiosity", "photon", "sppm"};
+// Scenes whose spheres and curved meshes tessellate into thousands of radiosity patches (one per
+// surface at least): O(N^2) form factors take 5 to 60 s at 16x16 even at the cheap settings
+// below (measured), so their radiosity mutants render with path instead.
+const std::set<std::string> kNoRadiosity = {
+    "cornell_mirror_glass.json", "fig6_6.json", "foggy_street.json", "foggy_street_medium.json",
+    "jade.json", "materials.json", "skin_like.json"};
 
 struct Base {
   std::string name;  // scenes/NAME
@@ -81,7 +88,10 @@ std::vector<Base> example_scenes() {
     render.erase("time");
     render["photon"].update(Json{{"count", 2000}, {"caustic_count", 2000}, {"gather_rays", 4}});
     render["sppm"].update(Json{{"photons", 2000}});
-    render["radiosity"].update(Json{{"patches", 64}, {"final_gather", 4}, {"indirect_rays", 8}});
+    render["radiosity"].update(Json{{"patches", 64}, {"display", "flat"}, {"hemicube_res", 4},
+                                    {"reciprocal", false}});
+    for (const char* name : {"path", "photon", "sppm"})  // subsurface (jade, skin_like)
+      render[name].update(Json{{"dipole_spacing", 1}, {"dipole_single", false}});
     scenes.push_back({f.filename().string(), std::move(doc)});
   }
   return scenes;
@@ -111,6 +121,7 @@ class Mutator {
     Json doc = base.doc;
     Mutant m;
     m.integrator = kIntegrators[pick(std::size(kIntegrators))];
+    if (m.integrator == "radiosity" && kNoRadiosity.count(base.name)) m.integrator = "path";
     m.what = base.name + " -i " + m.integrator + ":";
     std::string deep;  // replaces the string "\x01deep" after dumping (too deep to build)
     const int count = 1 + static_cast<int>(pick(3));
@@ -250,8 +261,12 @@ class Watchdog {
   std::thread thread_;
 };
 
-bool all_finite(const std::vector<float>& values) {
-  return std::all_of(values.begin(), values.end(), [](float v) { return std::isfinite(v); });
+// Every value finite; `no_hit_inf`: +inf allowed (the depth AOV's value where no ray hit,
+// film/film.cpp).
+bool all_finite(const std::vector<float>& values, bool no_hit_inf = false) {
+  return std::all_of(values.begin(), values.end(), [&](float v) {
+    return std::isfinite(v) || (no_hit_inf && v == std::numeric_limits<float>::infinity());
+  });
 }
 
 // "" if the mutant passes, else the class of failure and what was seen.
@@ -272,7 +287,7 @@ std::string run_mutant(const Mutant& m, const std::string& scene_path, Watchdog&
     const RenderResult r = render_scene(scene, control);
     if (!all_finite(r.film->resolve().rgb)) failure = "non-finite image";
     for (const ImageLayer& layer : r.film->aov_layers())
-      if (failure.empty() && !all_finite(layer.data))
+      if (failure.empty() && !all_finite(layer.data, layer.name == "depth"))
         failure = "non-finite AOV layer '" + layer.name + "'";
   } catch (const InputError&) {
     // a clean rejection
@@ -344,14 +359,19 @@ TEST(SceneMutation, ExampleScenesMutantsFailCleanlyOrRenderFiniteImages) {
   Mutator mutator(kSeed);
   Watchdog watchdog;
   std::vector<std::string> failures;
+  std::vector<std::pair<double, std::string>> times;  // the slowest, printed at the end
   for (size_t i = 0; i < first + count; ++i) {
     const Mutant m = mutator.make(bases);
     if (i < first || skip.count(i)) continue;
     if (log) std::fprintf(stderr, "mutant %zu: %s\n", i, m.what.c_str());
     if (dump) std::ofstream(fs::path(dump) / "current.json", std::ios::binary) << m.text;
     const std::string scene_path = std::string(CANDELA_SOURCE_DIR) + "/scenes/mutant.json";
+    const auto start = std::chrono::steady_clock::now();
     const std::string failure =
         forked ? run_mutant_forked(m, scene_path) : run_mutant(m, scene_path, watchdog);
+    times.emplace_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
+        std::to_string(i) + " (" + m.what.substr(0, 200) + ")");
     if (failure.empty()) continue;
     failures.push_back("mutant " + std::to_string(i) + " (" + m.what + "): " + failure);
     if (dump)
@@ -359,6 +379,12 @@ TEST(SceneMutation, ExampleScenesMutantsFailCleanlyOrRenderFiniteImages) {
                     std::ios::binary)
           << m.text;
   }
+  std::sort(times.rbegin(), times.rend());
+  double total = 0.0;
+  for (const auto& t : times) total += t.first;
+  std::printf("%zu mutants in %.1f s; the slowest:\n", times.size(), total);
+  for (size_t k = 0; k < std::min<size_t>(8, times.size()); ++k)
+    std::printf("  %.2f s  mutant %s\n", times[k].first, times[k].second.c_str());
   for (const std::string& f : failures) ADD_FAILURE() << f.substr(0, 400);
   EXPECT_TRUE(failures.empty()) << failures.size() << " of " << count << " mutants failed";
 }

@@ -23,7 +23,8 @@ def read(path, mode="r"):
 
 for p in sorted(glob.glob("scenes/*.json") + glob.glob("../shared/conformance/*.json") +
                 glob.glob("../shared/conformance/next/*.json")):
-    if os.path.getsize(p) < 16384:
+    # Not the scenes with OpenVDB grids (cloud.json): seconds per execution under ASan.
+    if os.path.getsize(p) < 16384 and ".vdb" not in read(p):
         put("scene_json", os.path.basename(p), read(p))
 for p in sorted(glob.glob("tests/data/import/pbrt/**/*.pbrt", recursive=True)):
     put("pbrt", os.path.basename(p), read(p))

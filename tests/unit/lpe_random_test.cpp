@@ -408,7 +408,7 @@ TEST(LpeRandom, AliveMeansSomeContinuationIsAccepted) {
 // of the automaton are equivalent.
 void expect_minimal(const Automaton& a, const std::string& what) {
   const int n = a.state_count();
-  auto index = [n](Automaton::State s) { return static_cast<size_t>(s + 1); };  // kDead is 0
+  auto index = [](Automaton::State s) { return static_cast<size_t>(s + 1); };  // kDead is 0
   std::vector<char> distinct(static_cast<size_t>((n + 1) * (n + 1)), 0);
   auto at = [&](Automaton::State p, Automaton::State q) -> char& {
     return distinct[index(p) * static_cast<size_t>(n + 1) + index(q)];

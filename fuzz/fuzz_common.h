@@ -23,7 +23,8 @@ const std::string& temp_dir();
 
 // A small candela scene (camera, a point light, a floor) whose `extra_shape` (a JSON object, or
 // empty) is added to "shapes"; `albedo` (a JSON value) is the floor's albedo.
-std::string small_scene(const std::string& extra_shape, const std::string& albedo = "[0.5,0.5,0.5]");
+std::string small_scene(const std::string& extra_shape,
+                        const std::string& albedo = "[0.5,0.5,0.5]");
 
 // Renders `scene` 8x8 at 1 spp with `integrator` (max_depth 3, one thread) through
 // render_scene (job/render_job.h), the CLI's path; `resume` is a checkpoint to continue.

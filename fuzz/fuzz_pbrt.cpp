@@ -1,5 +1,6 @@
-// libFuzzer target: pbrt-v4 (scene/importers/pbrt_importer.h) through load_scene (scene/scene_json.h, the CLI's entry point), the
-// input written to a per-process temporary .pbrt file; then an 8x8 render.
+// libFuzzer target: pbrt-v4 (scene/importers/pbrt_importer.h) through load_scene
+// (scene/scene_json.h, the CLI's entry point), the input written to a per-process temporary .pbrt
+// file; then an 8x8 render.
 #include <cstddef>
 #include <cstdint>
 #include <string>

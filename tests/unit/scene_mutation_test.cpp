@@ -60,9 +60,13 @@ const char* const kIntegrators[] = {"local", "whitted", "path", "radiosity", "ph
 // Scenes whose spheres and curved meshes tessellate into thousands of radiosity patches (one per
 // surface at least): O(N^2) form factors take 5 to 60 s at 16x16 even at the cheap settings
 // below (measured), so their radiosity mutants render with path instead.
-const std::set<std::string> kNoRadiosity = {
-    "cornell_mirror_glass.json", "fig6_6.json", "foggy_street.json", "foggy_street_medium.json",
-    "jade.json", "materials.json", "skin_like.json"};
+const std::set<std::string> kNoRadiosity = {"cornell_mirror_glass.json",
+                                            "fig6_6.json",
+                                            "foggy_street.json",
+                                            "foggy_street_medium.json",
+                                            "jade.json",
+                                            "materials.json",
+                                            "skin_like.json"};
 
 struct Base {
   std::string name;  // scenes/NAME
@@ -81,15 +85,14 @@ std::vector<Base> example_scenes() {
     std::stringstream text;
     text << in.rdbuf();
     Json doc = Json::parse(text.str());
-    if (doc.contains("camera") && doc["camera"].is_object())
-      doc["camera"]["resolution"] = {16, 16};
+    if (doc.contains("camera") && doc["camera"].is_object()) doc["camera"]["resolution"] = {16, 16};
     Json& render = doc["render"];
     render["spp"] = 1;
     render.erase("time");
     render["photon"].update(Json{{"count", 2000}, {"caustic_count", 2000}, {"gather_rays", 4}});
     render["sppm"].update(Json{{"photons", 2000}});
-    render["radiosity"].update(Json{{"patches", 64}, {"display", "flat"}, {"hemicube_res", 4},
-                                    {"reciprocal", false}});
+    render["radiosity"].update(
+        Json{{"patches", 64}, {"display", "flat"}, {"hemicube_res", 4}, {"reciprocal", false}});
     for (const char* name : {"path", "photon", "sppm"})  // subsurface (jade, skin_like)
       render[name].update(Json{{"dipole_spacing", 1}, {"dipole_single", false}});
     scenes.push_back({f.filename().string(), std::move(doc)});
@@ -160,17 +163,29 @@ class Mutator {
         [[fallthrough]];
       }
       case 1: {  // change the type
-        static const Json kValues[] = {"NaN", "", 0, -1, true, nullptr, Json::array(),
-                                       Json::object(), Json{1, 2}, Json{{"a", 1}}, "1e308"};
+        static const Json kValues[] = {
+            "NaN",          "",     0, -1, true, nullptr, Json::array(), Json::object(), Json{1, 2},
+            Json{{"a", 1}}, "1e308"};
         node = kValues[pick(std::size(kValues))];
         what += " type" + where + "=" + node.dump();
         return;
       }
       case 2:
       case 3: {  // an extreme number (at a number if there is one near)
-        static const Json kNumbers[] = {1e308, -1e308, 9223372036854775808.0, 1e-300,
-                                        0, -0.0, 9007199254740993ull, 1e12, -1e12, 1e30,
-                                        -1, 4294967296ull, 2147483648ull, 1e200};
+        static const Json kNumbers[] = {1e308,
+                                        -1e308,
+                                        9223372036854775808.0,
+                                        1e-300,
+                                        0,
+                                        -0.0,
+                                        9007199254740993ull,
+                                        1e12,
+                                        -1e12,
+                                        1e30,
+                                        -1,
+                                        4294967296ull,
+                                        2147483648ull,
+                                        1e200};
         Json::json_pointer target = at;
         for (int tries = 0; tries < 20 && !doc[target].is_number(); ++tries)
           target = nodes[1 + pick(nodes.size() - 1)];
@@ -205,7 +220,9 @@ class Mutator {
         for (size_t i = 0; i < depth; ++i) deep += arrays ? "[" : "{\"a\":";
         deep += "1";
         for (size_t i = 0; i < depth; ++i) deep += arrays ? "]" : "}";
-        node = "\x01" "deep";
+        node =
+            "\x01"
+            "deep";
         what += " nest" + where + (arrays ? " [x" : " {x") + std::to_string(depth);
         return;
       }
@@ -318,7 +335,8 @@ std::string run_mutant_forked(const Mutant& m, const std::string& scene_path) {
   int status = 0;
   std::string failure;
   while (::waitpid(pid, &status, WNOHANG) == 0) {
-    if (std::chrono::steady_clock::now() - start > std::chrono::duration<double>(2 * kHangSeconds)) {
+    if (std::chrono::steady_clock::now() - start >
+        std::chrono::duration<double>(2 * kHangSeconds)) {
       ::kill(pid, SIGKILL);
       ::waitpid(pid, &status, 0);
       failure = "hang: killed after " + std::to_string(2 * kHangSeconds) + " s";

@@ -157,10 +157,18 @@ void set_lane(RTCRayHit16& rh, int i, const Ray& ray) {
 // Fills a 16-wide packet from rays[0, count) and traces it; lanes >= count are inactive.
 void trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
              bool exact = true) {
+  if (count <= 0) return;
   alignas(64) int valid[16];
   for (int i = 0; i < 16; ++i) {
     valid[i] = i < count ? -1 : 0;
-    if (i < count) set_lane(rh, i, rays[i]);
+    // An inactive lane is ray 0 with an empty interval (tfar < tnear, which Embree skips too) and
+    // id 0, not what the previous packet left there: the sphere callback reads rays[id], and with
+    // a stale id past `count` it read past the array (clang ASan, GeometryTest.Packets...).
+    set_lane(rh, i, rays[i < count ? i : 0]);
+    if (i >= count) {
+      rh.ray.id[i] = 0;
+      rh.ray.tfar[i] = -kFloatInf;
+    }
   }
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.rays = exact ? rays : nullptr;

@@ -166,12 +166,22 @@ bool refused(const Ray& ray, std::atomic<uint64_t>& count) {
 // traceable (ray.h) are inactive (a miss). Returns how many were not traceable.
 int trace16(RTCScene scene, const Ray* rays, int count, RTCRayHit16& rh, ExactContext context,
             bool exact = true) {
+  if (count <= 0) return 0;
   alignas(64) int valid[16];
   int bad = 0;
   for (int i = 0; i < 16; ++i) {
-    valid[i] = i < count && traceable(rays[i]) ? -1 : 0;
-    bad += i < count && !valid[i];
-    if (i < count) set_lane(rh, i, valid[i] ? rays[i] : Ray{});
+    const bool active = i < count && traceable(rays[i]);
+    valid[i] = active ? -1 : 0;
+    bad += i < count && !active;
+    // An inactive lane is a default ray with an empty interval (tfar < tnear, which Embree skips
+    // too) and id 0, not what the previous packet left there: the sphere callback reads
+    // rays[id], and with a stale id past `count` it read past the array (clang ASan,
+    // GeometryTest.PacketsEqualSingleRays).
+    set_lane(rh, i, active ? rays[i] : Ray{});
+    if (!active) {
+      rh.ray.id[i] = 0;
+      rh.ray.tfar[i] = -kFloatInf;
+    }
   }
   context.embree.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   context.rays = exact ? rays : nullptr;

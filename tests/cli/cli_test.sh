@@ -257,11 +257,11 @@ case $name in
     scene
     __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent.json expect_error 1 "gl: no OpenGL context" "libegl-mesa0" -- render "$dir/s.json" -i gl -o "$dir/o.png" ;;
   sigint_stops_photon_tracing)
-    # Ctrl-C during photon tracing (photon.count 1e8, minutes of work) and during sppm's first
-    # photon pass (1e9 photons) ends the render within a second: exit 130, a message that nothing
-    # was rendered, no image. The bound is wide (2 s): a behaviour check, not a speed test.
+    # Ctrl-C during photon tracing (photon.count 5e7, seconds of work) and during sppm's first
+    # photon pass (5e7 photons; both a few GB, under the memory check) ends the render within a
+    # second: exit 130, a message that nothing was rendered, no image. The bound is wide (2 s): a behaviour check, not a speed test.
     W=32 H=24 scene
-    for args in "-i photon --set photon.count=1e8" "-i sppm --set sppm.photons=1e9"; do
+    for args in "-i photon --set photon.count=5e7" "-i sppm --set sppm.photons=5e7"; do
       "$bin" render "$dir/s.json" $args --threads 2 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1 &
       pid=$!
       sleep 1

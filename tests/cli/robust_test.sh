@@ -34,6 +34,15 @@ refused() {
   [ "$(grep -c . "$dir/out.txt")" -le 3 ] || fail "more than one error line: $(cat "$dir/out.txt")"
 }
 
+# load_error POINTER ARGS: rendering $dir/s.json with ARGS exits 1 with one line naming POINTER.
+load_error() {
+  local pointer=$1; shift
+  "$bin" render "$dir/s.json" "$@" -q -o "$dir/o.pfm" > "$dir/out.txt" 2>&1
+  local got=$?
+  [ "$got" = 1 ] || fail "exit status $got, expected 1: $(cat "$dir/out.txt")"
+  grep -q "^candela: error: .*s.json: $pointer: expected" "$dir/out.txt" || fail "no error at $pointer: $(cat "$dir/out.txt")"
+}
+
 # finite ARGS: candela ARGS -o $dir/o.pfm exits 0 and every value of the image is finite.
 finite() {
   "$bin" render "$@" -q -o "$dir/o.pfm" > "$dir/out.txt" 2>&1 || fail "exit $?: $(cat "$dir/out.txt")"
@@ -65,19 +74,32 @@ case $name in
   memory_film)  # 1000 x 1000 pixels x 68 bytes
     variant "pass"
     refused 6.8e5 "s.json: /camera/resolution" "1000 x 1000 film" -- render "$dir/s.json" --resolution 1000,1000 -o "$dir/o.png" ;;
-  huge_emissive_sphere)  # NaN in local and whitted before
+  # The issue's reproducers are refused at load (scene/scene_limits.h: exit 1 and the JSON
+  # pointer); the largest values inside the limits render finite images.
+  huge_emissive_sphere)  # radius 1e200: NaN in local and whitted before
     variant "s['shapes'].append({'type': 'sphere', 'center': [0, 1, 0], 'radius': 1e200, 'material': 'light'})"
+    load_error "/shapes/8/radius" -i local
+    variant "s['shapes'].append({'type': 'sphere', 'center': [0, 1, 0], 'radius': 1e14, 'material': 'light'})"
     for i in local whitted; do finite "$dir/s.json" -i $i --spp 2; done ;;
   point_light_overflow)  # attenuation [1e-300, 0, 0]: f(d) = 1e300, inf in float
-    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [1e-300, 0, 0]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}; s['render']['sppm'] = {'photons': 20000}; s['render']['radiosity'] = {'patches': 150, 'indirect_rays': 16}"
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [1e-300, 0, 0]}]"
+    load_error "/lights/0/attenuation" -i path
+    # f(d) = 1e20, the limit: radiances above the film's 1e18 are dropped as bad samples.
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [1e-20, 0, 0]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}; s['render']['sppm'] = {'photons': 20000}; s['render']['radiosity'] = {'patches': 150, 'indirect_rays': 16}"
     for i in local whitted path photon sppm radiosity; do finite "$dir/s.json" -i $i --spp 2; done
     grep -qF "replaced by black" "$dir/out.txt" || fail "no bad-sample count: $(cat "$dir/out.txt")" ;;
   photon_power_overflow)  # albedo 1e12, attenuation [0, 0, 1e-300] (photon), albedo 2^53+1 (sppm)
-    variant "s['materials']['white']['albedo'] = [1e12, 0.7, 0.7]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
+    variant "s['materials']['white']['albedo'] = [1e12, 0.7, 0.7]"
+    load_error "/materials/white/albedo" -i photon
+    variant "s['materials']['white']['albedo'] = [1000, 0.7, 0.7]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
     finite "$dir/s.json" -i photon --spp 1
-    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [0, 0, 1e-300]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [0, 0, 1e-300]}]"
+    load_error "/lights/0/attenuation" -i photon
+    variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [0, 0, 1e-20]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}"
     finite "$dir/s.json" -i photon --spp 1
-    variant "s['materials']['white']['albedo'] = [2**53 + 1, 0.7, 0.7]; s['render']['sppm'] = {'photons': 20000}"
+    variant "s['materials']['white']['albedo'] = [2**53 + 1, 0.7, 0.7]"
+    load_error "/materials/white/albedo" -i sppm
+    variant "s['materials']['white']['albedo'] = [1000, 0.7, 0.7]; s['render']['sppm'] = {'photons': 20000}"
     finite "$dir/s.json" -i sppm --spp 2 ;;
   radiosity_analytic_full)  # unoccluded analytic rows above 1 diverged (2.9e143 W, inf)
     variant "s['render']['radiosity'] = {'method': 'full', 'form_factors': 'analytic', 'reciprocal': False, 'patches': 150}"
@@ -87,10 +109,11 @@ case $name in
     done ;;
   untraceable_rays)  # a camera at 2^63: Embree asserted ray.valid() (SIGABRT) before
     variant "s['camera']['position'] = [2.0**63, 1, 6.8]"
-    for i in local whitted path; do
-      finite "$dir/s.json" -i $i --spp 1
-      grep -qF "were not traced" "$dir/out.txt" || fail "no untraced count: $(cat "$dir/out.txt")"
-    done ;;
+    load_error "/camera/position" -i path
+    # Rays Embree cannot trace never reach it (geometry/accel.cpp; robustness_test.cpp builds
+    # them directly, as no scene inside the limits makes them); at the limit, images are finite.
+    variant "s['camera']['position'] = [1e15, 1, 6.8]"
+    for i in local whitted path; do finite "$dir/s.json" -i $i --spp 1; done ;;
   *) fail "unknown test $name" ;;
 esac
 echo PASS

@@ -91,7 +91,7 @@ TEST(SceneLimits, PositionsAndSizesAreRepresentable) {
   EXPECT_TRUE(contains(error_of(with("/shapes/0/radius", "1e200")),
                        "scene.json: /shapes/0/radius: expected a radius"));
   EXPECT_TRUE(contains(error_of(with("/shapes/0/center", "[1e15, 0, 0]")),
-                       "scene.json: /shapes/0: expected a sphere whose every point"));
+                       "scene.json: /shapes/0: expected a sphere (centre + radius) with every coordinate"));
   // After a transform: a 1e15 vertex scaled by 1e5; the vertex index is named.
   const J mesh = with("/shapes/-", R"({"type": "mesh", "material": "white",
       "positions": [[0, 0, 0], [1e15, 0, 0], [0, 1e15, 0]], "indices": [[0, 1, 2]],

@@ -68,9 +68,9 @@ void check_shape(const Scene& scene, const Shape& shape) {
     check_length(scene, shape.pointer + "/radius", s->radius, "a radius (after the transform)");
     // Every point of the sphere, not only its centre, must be representable.
     check_point(scene, shape.pointer, s->center + Vec3(s->radius),
-                "a sphere whose every point (centre + radius)");
+                "a sphere (centre + radius)");
     check_point(scene, shape.pointer, s->center - Vec3(s->radius),
-                "a sphere whose every point (centre - radius)");
+                "a sphere (centre - radius)");
   } else {
     check_mesh(scene, shape.pointer, std::get<TriangleMeshShape>(shape.geometry), from_file);
   }
@@ -216,7 +216,7 @@ void check_scene_magnitudes(const Scene& scene, std::size_t file_materials,
   for (const ShapeInstance& instance : scene.instances) {
     const auto [lo, hi] = object_bounds(scene.objects[static_cast<std::size_t>(instance.object)]);
     check_box(scene, instance.pointer, lo, hi, instance.matrix,
-              "an instance whose every point (after its transform)");
+              "an instance (its bounds after its transform)");
   }
   for (const Medium& medium : scene.media)
     if (!medium.density.empty())

@@ -13,9 +13,11 @@ option(CANDELA_WERROR "Treat warnings as errors" OFF)
 option(CANDELA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CANDELA_BUILD_TESTS "Build the tests" ON)
 option(CANDELA_BUILD_BENCH "Build the benchmarks" ON)
-# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh): everything is
-# compiled with libFuzzer's coverage instrumentation (fuzzer-no-link), which executables that do
-# not link libFuzzer ignore, so one build serves the sanitizer tests and the fuzz targets.
+# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh): the library is
+# compiled with libFuzzer's coverage instrumentation (fuzzer-no-link, src/candela/CMakeLists.txt),
+# which executables that do not link libFuzzer ignore, so one build serves the sanitizer tests and
+# the fuzz targets. The tests are not instrumented: its comparison tracing made the std::regex
+# comparison of LpeRandom 10x slower under ASan.
 option(CANDELA_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize.sh tsan)" OFF)
 option(CANDELA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
 
@@ -35,7 +37,6 @@ if(CANDELA_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "CANDELA_FUZZ needs clang++ (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
   endif()
-  add_compile_options(-fsanitize=fuzzer-no-link)
 endif()
 
 find_package(embree 3 REQUIRED)

@@ -1,7 +1,7 @@
 # libFuzzer harnesses (docs/RELIABILITY.md): one executable per input format, built only with
 # -DCANDELA_FUZZ=ON (clang; the preset "fuzz" of CMakePresets.json, scripts/fuzz.sh). The library
-# and the tests are compiled with -fsanitize=fuzzer-no-link (coverage instrumentation only, set
-# in the top-level CMakeLists.txt); these executables alone link libFuzzer's main.
+# is compiled with -fsanitize=fuzzer-no-link (coverage instrumentation only,
+# src/candela/CMakeLists.txt); these executables alone link libFuzzer's main.
 add_library(candela_fuzz_common STATIC fuzz_common.cpp)
 target_link_libraries(candela_fuzz_common PUBLIC candela)
 

@@ -16,6 +16,19 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-asan}
+# clang 14 and its sanitizer and libFuzzer runtimes (Debian 12), installed if missing (CI runs
+# in a fresh clone as root after scripts/setup.sh).
+missing=()
+for p in clang libclang-rt-14-dev; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "sanitize: installing ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -ne 0 ] && sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
 launcher=()
 command -v ccache > /dev/null && [ -n "${CCACHE_DIR:-}" ] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 
@@ -50,6 +63,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # RadiosityCornellBox.AgreesWithPathInImageAndBlockMeans 57 s, PhotonCornellBox.PhotonAndSppm...
 # 45 s, PhotonLpe.CausticPathsAgreeWithPath 42 s): they check statistics, not memory, and the
 # Release ctest runs them; their code paths are covered here by the small tests of each integrator.
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit \
-  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.|PhotonCaustic\.CausticRegionAgreesWithPath|RadiosityCornellBox\.AgreesWithPath|PhotonCornellBox\.PhotonAndSppmAgreeWithPath|PhotonLpe\.CausticPathsAgreeWithPath)'
+# And LpeRandom.AutomatonAgreesWithStdRegexOnFiftyExpressions: std::regex's backtracking matcher
+# (header code at -O0) ran over 5 minutes under clang's ASan (30 s under g++'s); the automata it
+# checks run here in the other LPE tests and in the lpe fuzz target.
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit --timeout 400 \
+  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.|PhotonCaustic\.CausticRegionAgreesWithPath|RadiosityCornellBox\.AgreesWithPath|PhotonCornellBox\.PhotonAndSppmAgreeWithPath|PhotonLpe\.CausticPathsAgreeWithPath|LpeRandom\.AutomatonAgreesWithStdRegex)'
 FUZZ_BUILD_DIR=build-asan FUZZ_NO_BUILD=1 FUZZ_JOBS=2 scripts/fuzz.sh all "${FUZZ_SECONDS:-60}"

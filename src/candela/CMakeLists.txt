@@ -7,6 +7,9 @@ foreach(module core image scene geometry camera media materials lights film lpe 
 endforeach()
 
 add_library(candela STATIC ${CANDELA_SOURCES})
+if(CANDELA_FUZZ)
+  target_compile_options(candela PRIVATE -fsanitize=fuzzer-no-link)  # coverage for fuzz/
+endif()
 target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela

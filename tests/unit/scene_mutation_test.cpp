@@ -15,6 +15,7 @@
 //   CANDELA_MUTANT_FIRST=I     start at mutant I (the sequence does not depend on it)
 //   CANDELA_MUTANT_SKIP=I,J    leave these out (e.g. crashers, to see the rest)
 //   CANDELA_MUTANT_LOG=1       print each mutant's index and mutations before running it
+//   CANDELA_MUTANT_ERRORS=1    print the error of each mutant refused at load
 //   CANDELA_MUTANT_DUMP=DIR    write each failing mutant (and current.json, the one running)
 //   CANDELA_MUTANT_FORK=1      run each mutant in a child process, so that crashes are counted
 //                              (the signal) and the survey goes on (docs/RELIABILITY.md)
@@ -34,6 +35,7 @@
 #include <limits>
 #include <mutex>
 #include <random>
+#include <map>
 #include <set>
 #include <sstream>
 #include <string>
@@ -145,10 +147,33 @@ class Mutator {
  private:
   uint64_t pick(uint64_t n) { return n == 0 ? 0 : rng_() % n; }
 
+  // A node of the document: first a kind of node (its pointer with array indices as '#', e.g.
+  // /shapes/#/vertices/#/#) uniformly, then a node of that kind, so that the thousands of mesh
+  // numbers do not crowd out the camera, lights, materials and settings.
+  Json::json_pointer pick_node(const std::vector<Json::json_pointer>& nodes) {
+    std::map<std::string, std::vector<size_t>> kinds;
+    for (size_t i = 1; i < nodes.size(); ++i) {
+      std::string kind;
+      for (const std::string& token : split_pointer(nodes[i]))
+        kind += "/" + (!token.empty() && std::all_of(token.begin(), token.end(), ::isdigit)
+                           ? std::string("#")
+                           : token);
+      kinds[kind].push_back(i);
+    }
+    auto kind = kinds.begin();
+    std::advance(kind, static_cast<long>(pick(kinds.size())));
+    return nodes[kind->second[pick(kind->second.size())]];
+  }
+  static std::vector<std::string> split_pointer(const Json::json_pointer& p) {
+    std::vector<std::string> tokens;
+    for (Json::json_pointer q = p; !q.empty(); q = q.parent_pointer()) tokens.push_back(q.back());
+    return {tokens.rbegin(), tokens.rend()};
+  }
+
   void mutate(Json& doc, std::string& what, std::string& deep) {
     std::vector<Json::json_pointer> nodes;
     collect(doc, Json::json_pointer(), nodes);
-    const Json::json_pointer at = nodes[1 + pick(nodes.size() - 1)];
+    const Json::json_pointer at = pick_node(nodes);
     Json& node = doc[at];
     const std::string where = " " + at.to_string();
     switch (pick(8)) {
@@ -188,7 +213,7 @@ class Mutator {
                                         1e200};
         Json::json_pointer target = at;
         for (int tries = 0; tries < 20 && !doc[target].is_number(); ++tries)
-          target = nodes[1 + pick(nodes.size() - 1)];
+          target = pick_node(nodes);
         doc[target] = kNumbers[pick(std::size(kNumbers))];
         what += " number " + target.to_string() + "=" + doc[target].dump();
         return;
@@ -287,7 +312,9 @@ bool all_finite(const std::vector<float>& values, bool no_hit_inf = false) {
 }
 
 // "" if the mutant passes, else the class of failure and what was seen.
-std::string run_mutant(const Mutant& m, const std::string& scene_path, Watchdog& watchdog) {
+// Runs one mutant; *rendered says whether it loaded and rendered (rather than being refused).
+std::string run_mutant(const Mutant& m, const std::string& scene_path, Watchdog& watchdog,
+                       bool* rendered = nullptr) {
   RenderControl control;
   control.threads = 1;
   control.spp = 1;
@@ -306,8 +333,10 @@ std::string run_mutant(const Mutant& m, const std::string& scene_path, Watchdog&
     for (const ImageLayer& layer : r.film->aov_layers())
       if (failure.empty() && !all_finite(layer.data, layer.name == "depth"))
         failure = "non-finite AOV layer '" + layer.name + "'";
-  } catch (const InputError&) {
+    if (rendered) *rendered = true;
+  } catch (const InputError& e) {
     // a clean rejection
+    if (std::getenv("CANDELA_MUTANT_ERRORS")) std::fprintf(stderr, "refused: %.300s\n", e.what());
   } catch (const std::exception& e) {
     failure = std::string("exception other than InputError: ") + e.what();
   }
@@ -378,6 +407,7 @@ TEST(SceneMutation, ExampleScenesMutantsFailCleanlyOrRenderFiniteImages) {
   Watchdog watchdog;
   std::vector<std::string> failures;
   std::vector<std::pair<double, std::string>> times;  // the slowest, printed at the end
+  size_t rendered_count = 0;
   for (size_t i = 0; i < first + count; ++i) {
     const Mutant m = mutator.make(bases);
     if (i < first || skip.count(i)) continue;
@@ -385,8 +415,10 @@ TEST(SceneMutation, ExampleScenesMutantsFailCleanlyOrRenderFiniteImages) {
     if (dump) std::ofstream(fs::path(dump) / "current.json", std::ios::binary) << m.text;
     const std::string scene_path = std::string(CANDELA_SOURCE_DIR) + "/scenes/mutant.json";
     const auto start = std::chrono::steady_clock::now();
+    bool rendered = false;
     const std::string failure =
-        forked ? run_mutant_forked(m, scene_path) : run_mutant(m, scene_path, watchdog);
+        forked ? run_mutant_forked(m, scene_path) : run_mutant(m, scene_path, watchdog, &rendered);
+    rendered_count += rendered;
     times.emplace_back(
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(),
         std::to_string(i) + " (" + m.what.substr(0, 200) + ")");
@@ -400,11 +432,19 @@ TEST(SceneMutation, ExampleScenesMutantsFailCleanlyOrRenderFiniteImages) {
   std::sort(times.rbegin(), times.rend());
   double total = 0.0;
   for (const auto& t : times) total += t.first;
-  std::printf("%zu mutants in %.1f s; the slowest:\n", times.size(), total);
+  std::printf("%zu mutants in %.1f s: %zu loaded and rendered, the others refused at load; the "
+              "slowest:\n",
+              times.size(), total, rendered_count);
   for (size_t k = 0; k < std::min<size_t>(8, times.size()); ++k)
     std::printf("  %.2f s  mutant %s\n", times[k].first, times[k].second.c_str());
   for (const std::string& f : failures) ADD_FAILURE() << f.substr(0, 400);
   EXPECT_TRUE(failures.empty()) << failures.size() << " of " << count << " mutants failed";
+  // Not vacuous: a loader that refused everything would pass the checks above. With the default
+  // seed and count 122 mutants (6 %) load and render (most mutations make a scene invalid: 17 %
+  // nest too deep, 10 % are truncated, extreme numbers are refused by the limits); 50 is the floor.
+  if (!forked && first == 0 && skip.empty() && count == 2000) {
+    EXPECT_GE(rendered_count, 50u) << "too few mutants loaded: the mutations or the limits are off";
+  }
 }
 
 }  // namespace

@@ -1,11 +1,39 @@
 #include "candela/lights/environment.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "candela/core/error.h"
 #include "candela/image/image_io.h"
+#include "candela/scene/scene_limits.h"
 
 namespace candela {
+
+namespace {
+// Issue 17: an environment map's texels, scaled by `radiance`, must be finite and within the
+// radiance limit of the scene format (scene/scene_limits.h, docs/SCENE_FORMAT.md "Limits"), as
+// image textures are (scene_json_textures.cpp): one NaN texel puts NaN in every pixel whose paths
+// see it.
+Image checked_map(Image image, const std::string& file, const Color& radiance) {
+  if (const std::string bad = first_non_finite_texel(image); !bad.empty())
+    throw InputError(
+        fmt::format("environment map '{}': {} (an environment map must hold finite "
+                    "values)",
+                    file, bad));
+  const double scale = std::max({radiance.r, radiance.g, radiance.b});
+  for (std::size_t i = 0; i < image.rgb.size(); ++i)
+    if (std::abs(image.rgb[i]) * scale > limits::kMaxRadiance)
+      throw InputError(fmt::format(
+          "environment map '{}': texel ({}, {}) channel {} is {} (x radiance {}), above the "
+          "radiance limit {:g} (docs/SCENE_FORMAT.md \"Limits\")",
+          file, (i / 3) % static_cast<std::size_t>(image.width),
+          (i / 3) / static_cast<std::size_t>(image.width), i % 3, image.rgb[i], scale,
+          limits::kMaxRadiance));
+  return image;
+}
+}  // namespace
 
 Environment::Environment(const Scene& scene) {
   for (const Light& light : scene.lights) {
@@ -14,7 +42,8 @@ Environment::Environment(const Scene& scene) {
     if (env->file.empty())
       constant_ += env->radiance;
     else
-      maps_.push_back(Map{read_image(env->file), env->radiance});
+      maps_.push_back(
+          Map{checked_map(read_image(env->file), env->file, env->radiance), env->radiance});
   }
 }
 

@@ -86,8 +86,12 @@ case $name in
     load_error "/lights/0/attenuation" -i path
     # f(d) = 1e20, the limit: radiances above the film's 1e18 are dropped as bad samples.
     variant "s['lights'] = [{'type': 'point', 'position': [0, 1.5, 0], 'intensity': [1, 1, 1], 'attenuation': [1e-20, 0, 0]}]; s['render']['photon'] = {'count': 20000, 'caustic_count': 2000}; s['render']['sppm'] = {'photons': 20000}; s['render']['radiosity'] = {'patches': 150, 'indirect_rays': 16}"
-    for i in local whitted path photon sppm radiosity; do finite "$dir/s.json" -i $i --spp 2; done
-    grep -qF "replaced by black" "$dir/out.txt" || fail "no bad-sample count: $(cat "$dir/out.txt")" ;;
+    for i in local whitted path photon sppm radiosity gl; do
+      finite "$dir/s.json" -i $i --spp 2
+      # photon and sppm spread the light's power over photons; gl clamps colours to [0, 1] as
+      # OpenGL 2.1 does (section 2.14.1): neither meets a bad sample here.
+      [ $i = photon ] || [ $i = sppm ] || [ $i = gl ] || grep -qF "replaced by black" "$dir/out.txt" || fail "$i: no bad-sample count: $(cat "$dir/out.txt")"
+    done ;;
   photon_power_overflow)  # albedo 1e12, attenuation [0, 0, 1e-300] (photon), albedo 2^53+1 (sppm)
     variant "s['materials']['white']['albedo'] = [1e12, 0.7, 0.7]"
     load_error "/materials/white/albedo" -i photon

@@ -8,6 +8,7 @@
 #include "candela/gl/headless_context.h"
 #include "candela/lights/environment.h"
 #include "candela/media/subsurface_support.h"
+#include "candela/render/pixel_driver.h"
 
 namespace candela {
 
@@ -61,6 +62,7 @@ void GlIntegrator::render(Film& film, RenderControl& control) {
   // One frame per sample: the centre for spp 1 (as `local`), else stratified offsets shared by
   // every pixel (correlated multi-jitter, Kensler 2013).
   const int first = static_cast<int>(film.sample_count(0, 0));
+  uint64_t invalid = 0;
   for (int pass = first; pass < control.spp && !control.cancel && !control.out_of_time(); ++pass) {
     const Vec2 offset = control.spp == 1 ? Vec2(0.5)
                                          : cmj_sample(static_cast<uint32_t>(pass),
@@ -83,10 +85,15 @@ void GlIntegrator::render(Film& film, RenderControl& control) {
             p[3] > 0.5f
                 ? Color(p[0], p[1], p[2])
                 : environment.radiance(camera.generate_ray(x + offset.x, y + offset.y).direction);
-        film.add_sample(x, y, c);
+        // The bad-sample policy of the CPU integrators (render/pixel_driver.h): a NaN,
+        // infinite, negative or huge value from the framebuffer is counted and written as black.
+        const bool ok = valid_sample(c);
+        invalid += !ok;
+        film.add_sample(x, y, ok ? c : Color(0.0));
       }
     control.samples_done += static_cast<uint64_t>(w) * h;
   }
+  report_invalid_samples("gl", invalid);
 }
 
 }  // namespace candela

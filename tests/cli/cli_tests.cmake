@@ -28,7 +28,7 @@ endforeach()
 # Issue 17, the renderer's side (tests/cli/robust_test.sh): memory refused before allocating,
 # finite images from hostile values.
 foreach(case memory_photon memory_sppm memory_radiosity_patches memory_radiosity_patch_area
-        memory_radiosity_matrix memory_film huge_emissive_sphere point_light_overflow
+        memory_radiosity_matrix memory_radiosity_links memory_film huge_emissive_sphere point_light_overflow
         photon_power_overflow radiosity_analytic_full untraceable_rays)
   add_test(NAME cli.robust.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/robust_test.sh $<TARGET_FILE:candela_cli> ${case})

@@ -71,6 +71,9 @@ case $name in
   memory_radiosity_matrix)  # 1.77 x 10^4 patches: a 1.25 GB matrix, a 9 MB mesh
     variant "s['render']['radiosity'] = {'patches': 15000, 'method': 'full'}"
     refused 1.2e7 "s.json: /render/radiosity/patches" "form factors of the full matrix" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
+  memory_radiosity_links)  # a sphere of ~1900 triangles: ~10^6 initial links x 16 bytes
+    variant "s['shapes'].append({'type': 'sphere', 'center': [0, 1, 0], 'radius': 0.2, 'material': 'white'}); s['render']['radiosity'] = {'method': 'hierarchical', 'patches': 200}"
+    refused 1.7e5 "s.json: /render/radiosity/patches" "initial links between the" -- render "$dir/s.json" -i radiosity -o "$dir/o.png" ;;
   memory_film)  # 1000 x 1000 pixels x 68 bytes
     variant "pass"
     refused 6.8e5 "s.json: /camera/resolution" "1000 x 1000 film" -- render "$dir/s.json" --resolution 1000,1000 -o "$dir/o.png" ;;

@@ -321,6 +321,15 @@ void RadiosityIntegrator::prepare(const Scene& scene) {
     ho.max_iterations = max_iterations;
     ho.gauss_seidel = solver == "gauss_seidel";
     ho.seed = seed;
+    // The initial links before refinement: one per ordered pair of roots on different surfaces
+    // that face each other and see each other (Hanrahan, Salzman and Aupperle 1991, section 4);
+    // a quarter of the pairs for surfaces of every orientation. Refinement adds to them.
+    const double roots = static_cast<double>(mesh_->roots().size());
+    require_memory(0.25 * roots * roots * sizeof(HierarchicalLink), mo.where,
+                   fmt::format("about {:.3g} initial links between the {} input patches of the "
+                               "hierarchy",
+                               0.25 * roots * roots, mesh_->roots().size()),
+                   "use fewer, larger input shapes: each triangle of a mesh is an input patch");
     HierarchicalRadiosity hr(*mesh_, *accel_, direct, ho);
     const HierarchicalResult r = hr.solve();
     if (current_stop_flag()->load()) return;  // Ctrl-C or --time: the render won't run

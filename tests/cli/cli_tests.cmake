@@ -29,7 +29,7 @@ endforeach()
 # finite images from hostile values.
 foreach(case memory_photon memory_sppm memory_radiosity_patches memory_radiosity_patch_area
         memory_radiosity_matrix memory_radiosity_links memory_film huge_emissive_sphere point_light_overflow
-        photon_power_overflow radiosity_analytic_full untraceable_rays)
+        photon_power_overflow radiosity_analytic_full untraceable_rays mutant_reproducers)
   add_test(NAME cli.robust.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/robust_test.sh $<TARGET_FILE:candela_cli> ${case})
   set_tests_properties(cli.robust.${case} PROPERTIES LABELS cli TIMEOUT 60)

@@ -121,6 +121,15 @@ case $name in
     # them directly, as no scene inside the limits makes them); at the limit, images are finite.
     variant "s['camera']['position'] = [1e15, 1, 6.8]"
     for i in local whitted path; do finite "$dir/s.json" -i $i --spp 1; done ;;
+  mutant_reproducers)  # tests/data/mutants: what the mutation fuzzer found before issue 17's fixes
+    for case in "1160 path /shapes/2/transform" "1198 photon /shapes/5/center" "425 path /materials/plastic/base"; do
+      read -r index integrator pointer <<< "$case"
+      file=$here/../data/mutants/mutant_${index}_${integrator}.json
+      "$bin" render "$file" -i "$integrator" --resolution 16,16 --spp 1 -q -o "$dir/o.pfm" > "$dir/out.txt" 2>&1
+      got=$?
+      [ "$got" = 1 ] || fail "$file: exit status $got, expected 1: $(cat "$dir/out.txt")"
+      grep -q "^candela: error: .*mutant_${index}_${integrator}.json: $pointer: expected" "$dir/out.txt" || fail "$file: no error at $pointer: $(cat "$dir/out.txt")"
+    done ;;
   *) fail "unknown test $name" ;;
 esac
 echo PASS

@@ -18,17 +18,7 @@ cd "$(dirname "$0")/.."
 mode=${1:-asan}
 # clang 14 and its sanitizer and libFuzzer runtimes (Debian 12), installed if missing (CI runs
 # in a fresh clone as root after scripts/setup.sh).
-missing=()
-for p in clang libclang-rt-14-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "sanitize: installing ${missing[*]}"
-  sudo=""
-  [ "$(id -u)" -ne 0 ] && sudo="sudo"
-  $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+scripts/apt_install.sh clang libclang-rt-14-dev
 launcher=()
 command -v ccache > /dev/null && [ -n "${CCACHE_DIR:-}" ] && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 

@@ -42,6 +42,23 @@ expect_error() {
   [ "$(grep -c . "$dir/out.txt")" -le 3 ] || fail "more than one error line: $(cat "$dir/out.txt")"
 }
 
+# interrupt MAX_SECONDS ARGS...: runs candela ARGS (output in $dir/log.txt) in the background,
+# sends SIGINT after 1 s, waits; fails if it took MAX_SECONDS or more to end after the signal.
+# Sets $status to candela's exit status.
+interrupt() {
+  local max=$1; shift
+  "$bin" "$@" > "$dir/log.txt" 2>&1 &
+  local pid=$!
+  sleep 1
+  kill -INT $pid
+  local start end
+  start=$(date +%s.%N)
+  wait $pid
+  status=$?
+  end=$(date +%s.%N)
+  python3 -c "import sys; sys.exit(0 if $end - $start < $max else 1)" || fail "$*: took $(python3 -c "print($end - $start)") s to stop"
+}
+
 # A scene file with one key replaced, written to $dir/bad.json.
 bad() { python3 -c "import json,sys; s=json.load(open('$dir/s.json')); exec(sys.argv[1]); json.dump(s, open('$dir/bad.json','w'))" "$1"; }
 
@@ -123,16 +140,8 @@ case $name in
     # the image and the checkpoint. The bound is generous (a loaded 2-core CI machine writes the
     # 56 MiB checkpoint slowly): it only tells stopping from running to the end.
     W=1024 H=1024 SPP=4096 scene
-    "$bin" render "$dir/s.json" --threads 2 -o "$dir/partial.pfm" > "$dir/log.txt" 2>&1 &
-    pid=$!
-    sleep 1
-    kill -INT $pid
-    start=$(date +%s.%N)
-    wait $pid
-    status=$?
-    end=$(date +%s.%N)
+    interrupt 10.0 render "$dir/s.json" --threads 2 -o "$dir/partial.pfm"
     [ "$status" = 130 ] || fail "exit status $status, expected 130: $(cat "$dir/log.txt")"
-    python3 -c "import sys; sys.exit(0 if $end - $start < 10.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s to stop"
     [ -s "$dir/partial.pfm" ] || fail "no partial image written"
     head -c 20 "$dir/partial.pfm" | head -2 | tail -1 | grep -q "1024 1024" || fail "bad PFM header"
     grep -q "interrupted" "$dir/log.txt" || fail "no interruption message: $(cat "$dir/log.txt")" ;;
@@ -259,29 +268,23 @@ case $name in
   sigint_stops_photon_tracing)
     # Ctrl-C during photon tracing (photon.count 5e7, seconds of work) and during sppm's first
     # photon pass (5e7 photons; both a few GB, under the memory check) ends the render within a
-    # second: exit 130, a message that nothing was rendered, no image. The bound is wide (2 s): a behaviour check, not a speed test.
+    # second: exit 130, a message that nothing was rendered, no image. The bound is wide (2 s):
+    # a behaviour check, not a speed test.
     W=32 H=24 scene
     for args in "-i photon --set photon.count=5e7" "-i sppm --set sppm.photons=5e7"; do
-      "$bin" render "$dir/s.json" $args --threads 2 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1 &
-      pid=$!
-      sleep 1
-      kill -INT $pid
-      start=$(date +%s.%N)
-      wait $pid
-      status=$?
-      end=$(date +%s.%N)
+      # shellcheck disable=SC2086
+      interrupt 2.0 render "$dir/s.json" $args --threads 2 -o "$dir/p.pfm"
       [ "$status" = 130 ] || fail "$args: exit status $status, expected 130: $(cat "$dir/log.txt")"
-      python3 -c "import sys; sys.exit(0 if $end - $start < 2.0 else 1)" || fail "$args: took $(python3 -c "print($end - $start)") s to stop"
       grep -q "before any pass was finished: nothing to write" "$dir/log.txt" || fail "$args: no message: $(cat "$dir/log.txt")"
       [ ! -e "$dir/p.pfm" ] || fail "$args: wrote an image of nothing"
     done
     grep -q "interrupted during the first pass of 'sppm'" "$dir/log.txt" || fail "sppm: $(cat "$dir/log.txt")" ;;
   time_budget_stops_photon_tracing)
-    # --time 1 counts the photon tracing: a 1e8-photon phase ends after 1 s (under 3 s in all),
+    # --time 1 counts the photon tracing: a 5e7-photon phase ends after 1 s (under 3 s in all),
     # with a clear error and no image; --time that is not a positive finite number is refused.
     W=32 H=24 scene
     start=$(date +%s.%N)
-    "$bin" render "$dir/s.json" -i photon --set photon.count=1e8 --threads 2 --time 1 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1
+    "$bin" render "$dir/s.json" -i photon --set photon.count=5e7 --threads 2 --time 1 -o "$dir/p.pfm" > "$dir/log.txt" 2>&1
     status=$?
     end=$(date +%s.%N)
     [ "$status" = 1 ] || fail "exit status $status, expected 1: $(cat "$dir/log.txt")"

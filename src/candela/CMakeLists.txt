@@ -10,6 +10,13 @@ add_library(candela STATIC ${CANDELA_SOURCES})
 if(CANDELA_FUZZ)
   target_compile_options(candela PRIVATE -fsanitize=fuzzer-no-link)  # coverage for fuzz/
 endif()
+if(CANDELA_SANITIZE)
+  # oneTBB's concurrent_hash_map, instantiated by OpenVDB's headers here, downcasts its sentinel
+  # pointer 0x3 (rehash_req, oneapi/tbb/concurrent_hash_map.h): third-party header code that
+  # clang's UBSan alignment check stops at. Only this check, only in this file.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scene/vdb_file.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-sanitize=alignment)
+endif()
 target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})
 target_link_libraries(candela

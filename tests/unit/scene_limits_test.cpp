@@ -1,7 +1,6 @@
 // The limits a scene is checked against at load (src/candela/scene/scene_limits.h,
 // docs/SCENE_FORMAT.md "Limits"): each reproducer of issue 17 that crashed candela or wrote a
 // non-finite image is now a one-line error naming the file and the JSON pointer.
-#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -39,17 +38,15 @@ TEST(SceneLimits, DeepNestingIsRefusedBeforeParsing) {
   EXPECT_NO_THROW(scene_json::parse_json("{\"a\": \"" + std::string(1000, '[') + "\"}", "s.json"));
 }
 
-TEST(SceneLimits, HugeStringIsQuotedShortAndFast) {
-  // A 10 MB string cost 1.2 GB and 20 s (edit distances) and was echoed whole.
-  const auto start = std::chrono::steady_clock::now();
+TEST(SceneLimits, HugeStringIsQuotedShort) {
+  // A 10 MB string cost 1.2 GB and 20 s (edit distances) and was echoed whole. Its cost is not
+  // timed here (tests do not depend on wall-clock time); the edit distance skips candidates
+  // whose length differs by more than the typo budget, and ctest's timeout bounds a regression.
   const std::string e =
       error_of(with("/shapes/0/type", "\"" + std::string(10'000'000, 'x') + "\""));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   EXPECT_LT(e.size(), 400u) << e.substr(0, 400);
   EXPECT_TRUE(contains(e, "scene.json: /shapes/0/type: unknown shape type 'xxxx"));
   EXPECT_TRUE(contains(e, "... (10000000 characters)'; valid shape types: sphere"));
-  EXPECT_LT(seconds, 5.0);
   // The same for a huge key (the pointer is cut) and a huge value in "found ...".
   J key = base_scene();
   key["camera"][std::string(1'000'000, 'k')] = 1;

@@ -13,6 +13,7 @@
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/geometry/intersect.h"
+#include "candela/geometry/triangle_hit.h"
 #include "candela/scene/transform.h"
 
 namespace candela {
@@ -223,56 +224,6 @@ size_t add_shape(RTCDevice device, RTCScene scene, const Shape& shape, unsigned 
   return triangles;
 }
 
-// The hit on triangle `prim` of `mesh`, placed by `x` (nullptr: world space already). The
-// instanced triangle is refined in world space: its vertices and vertex normals transformed in
-// double exactly as transform_mesh transforms a copy (winding reversed when mirroring), so that
-// a hit on an instance equals the hit on the copy written out as an ordinary shape.
-void refine_triangle(const Ray& ray, const TriangleMeshShape& mesh, unsigned prim,
-                     const InstanceXf* x, double t_embree, double u, double v, Hit& hit) {
-  glm::ivec3 tri = mesh.triangles[prim];
-  if (x && x->mirror) {
-    std::swap(tri.y, tri.z);
-    std::swap(u, v);
-  }
-  Vec3 v0 = mesh.positions[tri[0]], v1 = mesh.positions[tri[1]], v2 = mesh.positions[tri[2]];
-  if (x) {
-    v0 = x->t.point(v0);
-    v1 = x->t.point(v1);
-    v2 = x->t.point(v2);
-  }
-  // Moller-Trumbore in double on the primitive Embree found, without the edge rejections, so
-  // a hit Embree reports on an edge keeps its (clamped) barycentrics.
-  const Vec3 e1 = v1 - v0, e2 = v2 - v0;
-  double b1 = u, b2 = v, t = t_embree;
-  if (const auto exact = solve_triangle(ray, v0, v1, v2)) {
-    t = exact->t;
-    b1 = exact->b1;
-    b2 = exact->b2;
-  }
-  b1 = std::clamp(b1, 0.0, 1.0);
-  b2 = std::clamp(b2, 0.0, 1.0 - b1);
-  const double b0 = 1.0 - b1 - b2;
-  hit.t = t;
-  hit.p = ray.at(t);
-  hit.n_geo = glm::normalize(glm::cross(e1, e2));
-  if (!mesh.normals.empty()) {
-    Vec3 n0 = mesh.normals[tri[0]], n1 = mesh.normals[tri[1]], n2 = mesh.normals[tri[2]];
-    if (x) {
-      n0 = x->t.normal(n0);
-      n1 = x->t.normal(n1);
-      n2 = x->t.normal(n2);
-    }
-    const Vec3 ns = b0 * n0 + b1 * n1 + b2 * n2;
-    const double len = glm::length(ns);
-    hit.n_shading = len > 0.0 ? ns / len : hit.n_geo;
-  } else {
-    hit.n_shading = hit.n_geo;
-  }
-  hit.uv = mesh.uvs.empty() ? Vec2(b1, b2)
-                            : b0 * mesh.uvs[tri[0]] + b1 * mesh.uvs[tri[1]] + b2 * mesh.uvs[tri[2]];
-  hit.material = material_of_triangle(mesh, static_cast<int>(prim));
-}
-
 }  // namespace
 
 struct Accel::Impl {
@@ -388,8 +339,8 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
     hit.uv = sphere_uv(x && x->rotates ? glm::normalize(glm::transpose(Mat3(x->t.matrix)) * n) : n);
     hit.material = s->material;
   } else {
-    refine_triangle(ray, std::get<TriangleMeshShape>(shape.geometry), prim_id, x, t_embree, u, v,
-                    hit);
+    refine_triangle_hit(ray, std::get<TriangleMeshShape>(shape.geometry), prim_id,
+                        x ? &x->t : nullptr, x && x->mirror, t_embree, u, v, hit);
   }
   hit.front_face = glm::dot(hit.n_geo, ray.direction) < 0.0;
   return hit;

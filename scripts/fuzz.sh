@@ -3,7 +3,7 @@
 # -fsanitize=fuzzer-no-link: the preset "fuzz" of CMakePresets.json) into build-fuzz/ and runs
 # one target, or each (`all`), for SECONDS, printing its executions, coverage and crashes.
 # Usage: scripts/fuzz.sh TARGET|all SECONDS
-#   FUZZ_BUILD_DIR  build folder (default build-fuzz; scripts/sanitize.sh passes its build-asan)
+#   FUZZ_BUILD_DIR  build folder (default build-fuzz)
 #   FUZZ_JOBS       targets run at a time with `all` (default 2)
 #   FUZZ_NO_BUILD=1 run what is built
 # New inputs go to BUILD/fuzz-corpus/TARGET (fuzz/corpus/TARGET are the committed seeds, read
@@ -26,6 +26,7 @@ else
 fi
 
 if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
+  scripts/apt_install.sh clang libclang-rt-14-dev  # clang 14, its sanitizer and libFuzzer runtimes
   launcher=()
   command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \

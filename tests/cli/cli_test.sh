@@ -151,7 +151,10 @@ case $name in
     INTEGRATOR=path W=256 H=192 SPP=256 MATERIAL=grey scene
     "$bin" render "$dir/s.json" --threads 2 -o "$dir/a.exr" > "$dir/log.txt" 2>&1 &
     pid=$!
-    sleep 0.5
+    # A background job of a script starts with SIGINT ignored until candela installs its handler:
+    # signal once the render is under way (its progress line), not after a fixed sleep.
+    for _ in $(seq 100); do grep -q "path 256x192:" "$dir/log.txt" && break; sleep 0.1; done
+    sleep 0.3
     kill -INT $pid
     wait $pid
     status=$?

@@ -13,11 +13,10 @@ option(CANDELA_WERROR "Treat warnings as errors" OFF)
 option(CANDELA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CANDELA_BUILD_TESTS "Build the tests" ON)
 option(CANDELA_BUILD_BENCH "Build the benchmarks" ON)
-# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh): the library is
-# compiled with libFuzzer's coverage instrumentation (fuzzer-no-link, src/candela/CMakeLists.txt),
-# which executables that do not link libFuzzer ignore, so one build serves the sanitizer tests and
-# the fuzz targets. The tests are not instrumented: its comparison tracing made the std::regex
-# comparison of LpeRandom 10x slower under ASan.
+# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh, build-fuzz/):
+# the library is compiled with libFuzzer's coverage instrumentation (fuzzer-no-link,
+# src/candela/CMakeLists.txt), the tests are not. CI's ASan build (scripts/sanitize.sh) is g++'s,
+# without it: under the instrumentation the unit tests ran 759 s instead of 437 s.
 option(CANDELA_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize.sh tsan)" OFF)
 option(CANDELA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
 

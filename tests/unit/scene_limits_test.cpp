@@ -191,7 +191,7 @@ TEST(SceneLimits, ImportersLimitNestingToo) {
   EXPECT_TRUE(contains(deep, "deep.gltf:1:"));
   EXPECT_TRUE(contains(deep, "nested deeper than 256 levels"));
   EXPECT_TRUE(contains(error_of(gltf_scene("chain.gltf"), scene_path),
-                       "the node hierarchy is deeper than 1024 levels"));
+                       "the node hierarchy is deeper than 256 levels"));
 }
 
 TEST(SceneLimits, MeshFileVerticesAreCheckedAfterTheTransform) {

@@ -36,8 +36,9 @@ struct Walk {
 };
 
 // Node hierarchies deeper than this are refused: visit() recurses once per level (real files,
-// skeletons included, nest a few dozen levels).
-constexpr std::size_t kMaxNodeDepth = 1024;
+// skeletons included, nest a few dozen levels). 1024 overflowed the 8 MB stack under ASan, whose
+// frames of visit() are several kB.
+constexpr std::size_t kMaxNodeDepth = 256;
 
 // The JSON text of a .gltf file, or the JSON chunk of a .glb (glTF 2.0 section 4.4: a 12-byte
 // header, then chunk 0 = length, type "JSON", data), checked for its nesting depth before

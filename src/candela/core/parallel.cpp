@@ -5,6 +5,8 @@
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 
+#include "candela/core/tbb_loops.h"
+
 namespace candela {
 
 struct ThreadLimit::Impl {
@@ -19,7 +21,7 @@ ThreadLimit::ThreadLimit(int threads) : impl_(std::make_unique<Impl>()) {
 ThreadLimit::~ThreadLimit() = default;
 
 void parallel_for(int n, const std::function<void(int)>& fn) {
-  tbb::parallel_for(
+  tbb_parallel_for(
       tbb::blocked_range<int>(0, n, 1),
       [&](const tbb::blocked_range<int>& r) {
         for (int i = r.begin(); i != r.end(); ++i) fn(i);

@@ -1,11 +1,11 @@
 #include "candela/radiosity/bounce_terms.h"
 
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <map>
 
+#include "candela/core/tbb_loops.h"
 #include "candela/radiosity/solvers.h"
 
 namespace candela {
@@ -78,8 +78,8 @@ const std::vector<Color>& BounceTerms::term(int j) {
   while (static_cast<int>(terms_.size()) < j) {
     const std::vector<Color>& prev = terms_.back();
     std::vector<Color> next(prev.size());
-    tbb::parallel_for(size_t(0), next.size(),
-                      [&](size_t i) { next[i] = rho_[i] * gather_row(F_, i, prev); });
+    tbb_parallel_for(size_t(0), next.size(),
+                     [&](size_t i) { next[i] = rho_[i] * gather_row(F_, i, prev); });
     terms_.push_back(std::move(next));
   }
   return terms_[static_cast<size_t>(j - 1)];

@@ -1,7 +1,6 @@
 #include "candela/radiosity/direct_light.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <atomic>
@@ -10,6 +9,7 @@
 #include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
+#include "candela/core/tbb_loops.h"
 
 namespace candela {
 
@@ -44,7 +44,7 @@ std::vector<Color> leaf_direct_irradiance(const PatchMesh& mesh, const Accel& ac
   const int count = std::max(1, samples);
   const int env_count = std::max(16, samples);
   const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
+  tbb_parallel_for(tbb::blocked_range<size_t>(0, n, 64), [&](const tbb::blocked_range<size_t>& r) {
     if (stop->load()) return;
     uint64_t local = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {

@@ -1,12 +1,12 @@
 #include "candela/radiosity/full_matrix.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 
 #include "candela/core/render_control.h"
 #include "candela/core/rng.h"
+#include "candela/core/tbb_loops.h"
 #include "candela/radiosity/hemicube.h"
 #include "candela/radiosity/polygon_form_factor.h"
 #include "candela/radiosity/raycast_form_factor.h"
@@ -41,7 +41,7 @@ FormFactorMatrix compute_form_factor_matrix(const PatchMesh& mesh, const Accel& 
   if (options.method == FormFactorMethod::kHemicube)
     hemicube = std::make_unique<Hemicube>(options.hemicube_res);
 
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1), [&](const tbb::blocked_range<size_t>& r) {
+  tbb_parallel_for(tbb::blocked_range<size_t>(0, n, 1), [&](const tbb::blocked_range<size_t>& r) {
     std::vector<double> row(n);
     uint64_t local_rays = 0, local_evals = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {

@@ -1,7 +1,6 @@
 #include "candela/radiosity/hierarchical.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +8,7 @@
 #include "candela/core/log.h"
 #include "candela/core/render_control.h"
 #include "candela/core/rng.h"
+#include "candela/core/tbb_loops.h"
 #include "candela/radiosity/polygon_form_factor.h"
 #include "candela/radiosity/raycast_form_factor.h"
 
@@ -179,14 +179,14 @@ double HierarchicalRadiosity::sweep(bool gauss_seidel) {
   const std::vector<int>& roots = mesh_.roots();
   const size_t n = mesh_.elements().size();
   if (!gauss_seidel) {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1024),
-                      [&](const tbb::blocked_range<size_t>& r) {
-                        for (size_t e = r.begin(); e != r.end(); ++e)
-                          H_gather_[e] = gather(static_cast<int>(e));
-                      });
+    tbb_parallel_for(tbb::blocked_range<size_t>(0, n, 1024),
+                     [&](const tbb::blocked_range<size_t>& r) {
+                       for (size_t e = r.begin(); e != r.end(); ++e)
+                         H_gather_[e] = gather(static_cast<int>(e));
+                     });
     std::vector<double> change(roots.size(), 0.0);
-    tbb::parallel_for(size_t(0), roots.size(),
-                      [&](size_t k) { push_pull(roots[k], Color(0.0), change[k]); });
+    tbb_parallel_for(size_t(0), roots.size(),
+                     [&](size_t k) { push_pull(roots[k], Color(0.0), change[k]); });
     return *std::max_element(change.begin(), change.end());
   }
   // Block Gauss-Seidel: each root's tree gathers with the newest radiosities, then pushes.
@@ -225,7 +225,7 @@ HierarchicalResult HierarchicalRadiosity::solve(const std::atomic<bool>* cancel)
   // Initial links between every pair of roots, refined by the BF oracle.
   std::vector<std::vector<HierarchicalLink>> per_root(roots.size());
   std::vector<uint64_t> evals(roots.size(), 0), rays(roots.size(), 0);
-  tbb::parallel_for(size_t(0), roots.size(), [&](size_t k) {
+  tbb_parallel_for(size_t(0), roots.size(), [&](size_t k) {
     if (cancel && cancel->load()) return;
     const int r = roots[k];
     for (int s : roots)
@@ -256,7 +256,7 @@ HierarchicalResult HierarchicalRadiosity::solve(const std::atomic<bool>* cancel)
     const size_t chunk = 4096, chunks = (links_.size() + chunk - 1) / chunk;
     std::vector<std::vector<HierarchicalLink>> out(chunks);
     std::vector<uint64_t> split(chunks, 0), ev(chunks, 0), ry(chunks, 0);
-    tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+    tbb_parallel_for(size_t(0), chunks, [&](size_t c) {
       for (size_t l = c * chunk; l < std::min(links_.size(), (c + 1) * chunk); ++l) {
         const HierarchicalLink& link = links_[l];
         const Element& er = mesh_.element(link.receiver);

@@ -1,13 +1,13 @@
 #include "candela/radiosity/indirect_field.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <atomic>
 
 #include "candela/core/render_control.h"
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
+#include "candela/core/tbb_loops.h"
 
 namespace candela {
 
@@ -23,7 +23,7 @@ std::pair<uint64_t, int> for_each_leaf(const PatchMesh& mesh, const Visit& visit
   std::atomic<int> covered{0};
   const size_t n = mesh.leaves().size();
   const std::atomic<bool>* stop = current_stop_flag();  // Ctrl-C or --time: the render won't run
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& r) {
+  tbb_parallel_for(tbb::blocked_range<size_t>(0, n, 16), [&](const tbb::blocked_range<size_t>& r) {
     if (stop->load()) return;
     uint64_t local = 0;
     for (size_t i = r.begin(); i != r.end(); ++i) {

@@ -1,18 +1,18 @@
 #include "candela/radiosity/reciprocity.h"
 
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <vector>
+
+#include "candela/core/tbb_loops.h"
 
 namespace candela {
 
 double reciprocity_error(const FormFactorMatrix& F, std::span<const double> area) {
   const size_t n = static_cast<size_t>(F.n);
   std::vector<double> worst(n, 0.0), largest(n, 0.0);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+  tbb_parallel_for(size_t(0), n, [&](size_t i) {
     for (size_t j = 0; j < n; ++j) {
       const double a = area[i] * F.f[i * n + j], b = area[j] * F.f[j * n + i];
       worst[i] = std::max(worst[i], std::abs(a - b));
@@ -31,7 +31,7 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
   const size_t n = static_cast<size_t>(F.n);
   // Targets t_i = min(row sum, 1), times A_i.
   std::vector<double> target(n);
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+  tbb_parallel_for(size_t(0), n, [&](size_t i) {
     target[i] = area[i] * std::min(1.0, F.row_sum(static_cast<int>(i)));
   });
   // 1. G = (A F + (A F)^T) / 2, in F's storage (upper and lower triangle at once), in 64 x 64
@@ -39,7 +39,7 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
   constexpr size_t kTile = 64;
   const size_t tiles = (n + kTile - 1) / kTile;
   std::vector<double> worst(tiles, 0.0), largest(tiles, 0.0);
-  tbb::parallel_for(size_t(0), tiles, [&](size_t ti) {
+  tbb_parallel_for(size_t(0), tiles, [&](size_t ti) {
     for (size_t tj = ti; tj < tiles; ++tj)
       for (size_t i = ti * kTile; i < std::min(n, (ti + 1) * kTile); ++i)
         for (size_t j = std::max(tj * kTile, i + 1); j < std::min(n, (tj + 1) * kTile); ++j) {
@@ -57,7 +57,7 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
   for (size_t i = 0; i < n; ++i)
     if (!(target[i] > 0.0)) d[i] = 0.0;  // a row of zeros stays zero, and so its column
   const auto row_sums = [&] {
-    tbb::parallel_for(size_t(0), n, [&](size_t i) {
+    tbb_parallel_for(size_t(0), n, [&](size_t i) {
       const float* row = &F.f[i * n];
       double s = 0.0;
       for (size_t j = 0; j < n; ++j) s += row[j] * d[j];
@@ -76,7 +76,7 @@ ReciprocityResult enforce_reciprocity(FormFactorMatrix& F, std::span<const doubl
       if (r[i] > 0.0 && target[i] > 0.0) d[i] *= std::sqrt(target[i] / r[i]);
   }
   // 3. F_ij = d_i G_ij d_j / A_i.
-  tbb::parallel_for(size_t(0), n, [&](size_t i) {
+  tbb_parallel_for(size_t(0), n, [&](size_t i) {
     float* row = &F.f[i * n];
     const double s = area[i] > 0.0 ? d[i] / area[i] : 0.0;
     for (size_t j = 0; j < n; ++j) row[j] = static_cast<float>(s * row[j] * d[j]);

@@ -1,12 +1,12 @@
 #include "candela/radiosity/solvers.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <chrono>
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/core/tbb_loops.h"
 
 namespace candela {
 
@@ -33,7 +33,7 @@ namespace {
 void transpose(FormFactorMatrix& F) {
   const size_t n = static_cast<size_t>(F.n);
   constexpr size_t kBlock = 64;
-  tbb::parallel_for(size_t(0), (n + kBlock - 1) / kBlock, [&](size_t bi) {
+  tbb_parallel_for(size_t(0), (n + kBlock - 1) / kBlock, [&](size_t bi) {
     for (size_t bj = bi; bj < (n + kBlock - 1) / kBlock; ++bj)
       for (size_t i = bi * kBlock; i < std::min(n, (bi + 1) * kBlock); ++i)
         for (size_t k = std::max(bj * kBlock, i + 1); k < std::min(n, (bj + 1) * kBlock); ++k)
@@ -58,7 +58,7 @@ void check_divergence(double max_b, double max_e, const char* solver, uint64_t s
 double relative_residual(const FormFactorMatrix& F, std::span<const Color> E,
                          std::span<const Color> rho, std::span<const Color> B) {
   std::vector<double> worst(B.size(), 0.0);
-  tbb::parallel_for(size_t(0), B.size(), [&](size_t i) {
+  tbb_parallel_for(size_t(0), B.size(), [&](size_t i) {
     const Color r = E[i] + rho[i] * gather_row(F, i, B) - B[i];
     worst[i] = max_component(glm::abs(r));
   });
@@ -99,8 +99,8 @@ SolveResult solve_radiosity(FormFactorMatrix& F, std::span<const Color> E,
   if (options.kind == SolverKind::kJacobi) {
     std::vector<Color> next(n);
     for (result.iterations = 1; result.iterations <= options.max_iterations; ++result.iterations) {
-      tbb::parallel_for(size_t(0), n,
-                        [&](size_t i) { next[i] = E[i] + rho[i] * gather_row(F, i, B); });
+      tbb_parallel_for(size_t(0), n,
+                       [&](size_t i) { next[i] = E[i] + rho[i] * gather_row(F, i, B); });
       double change = 0.0;
       for (size_t i = 0; i < n; ++i)
         change = std::max(change, max_component(glm::abs(next[i] - B[i])));

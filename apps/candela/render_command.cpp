@@ -33,6 +33,17 @@ extern "C" void on_sigint(int) {
   std::signal(SIGINT, SIG_DFL);
 }
 
+// Ctrl-C while the scene loads (parsing, importers, mesh and texture files, checks): nothing is
+// rendered yet, so there is nothing to save; candela says so and exits at once (130, as an
+// interrupted render), even inside a third-party reader that polls nothing (tinyobjloader,
+// pugixml, tinygltf, assimp). Only async-signal-safe calls (write, _exit: signal-safety(7)).
+extern "C" void on_sigint_while_loading(int) {
+  static const char message[] = "candela: interrupted while loading the scene; nothing rendered\n";
+  const ssize_t ignored = ::write(STDERR_FILENO, message, sizeof message - 1);
+  (void)ignored;
+  ::_exit(130);
+}
+
 }  // namespace
 
 void add_render_command(CLI::App& app, RenderOptions& o) {
@@ -87,6 +98,9 @@ void apply_resolution(Scene& scene, const std::vector<int>& resolution) {
 
 int run_render(const RenderOptions& o) {
   if (o.quiet) set_log_level(LogLevel::kWarning);
+  // Installed explicitly, so that a render started from a script in the background (SIGINT
+  // ignored there until a handler is set) stops on SIGINT too.
+  std::signal(SIGINT, on_sigint_while_loading);
   Scene scene = load_scene(o.scene);
   validate_integrator_settings(scene);
   if (o.integrator) {

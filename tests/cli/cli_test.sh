@@ -282,6 +282,32 @@ case $name in
       [ ! -e "$dir/p.pfm" ] || fail "$args: wrote an image of nothing"
     done
     grep -q "interrupted during the first pass of 'sppm'" "$dir/log.txt" || fail "sppm: $(cat "$dir/log.txt")" ;;
+  sigint_stops_loading)
+    # Ctrl-C while a large pbrt-v4 file is imported (300 000 spheres: seconds of parsing, in a
+    # reader that polls nothing) ends candela at once: exit 130, a message, no image. SIGINT is
+    # sent once candela catches it (bit 2 of SigCgt in /proc/PID/status: its handler is set),
+    # so the signal reaches the loading phase, not the shell's default of a background job.
+    awk 'BEGIN { print "LookAt 0 0 -5  0 0 0  0 1 0"; print "Camera \"perspective\""
+                 print "Film \"rgb\" \"integer xresolution\" 16 \"integer yresolution\" 16"
+                 print "WorldBegin"; print "LightSource \"point\" \"rgb I\" [1 1 1]"
+                 for (i = 0; i < 300000; i++)
+                   printf "AttributeBegin\nTranslate %d 0 0\nShape \"sphere\"\nAttributeEnd\n", i % 1000 }' > "$dir/big.pbrt"
+    "$bin" render "$dir/big.pbrt" -o "$dir/p.pfm" > "$dir/log.txt" 2>&1 &
+    pid=$!
+    for _ in $(seq 200); do
+      mask=$(sed -n 's/^SigCgt:\s*//p' "/proc/$pid/status" 2>/dev/null)
+      [ -n "$mask" ] && [ $(( 0x$mask & 2 )) != 0 ] && break
+      sleep 0.01
+    done
+    kill -INT $pid
+    start=$(date +%s.%N)
+    wait $pid
+    status=$?
+    end=$(date +%s.%N)
+    [ "$status" = 130 ] || fail "exit status $status, expected 130: $(cat "$dir/log.txt")"
+    python3 -c "import sys; sys.exit(0 if $end - $start < 2.0 else 1)" || fail "took $(python3 -c "print($end - $start)") s to stop"
+    grep -qx "candela: interrupted while loading the scene; nothing rendered" "$dir/log.txt" || fail "no message: $(cat "$dir/log.txt")"
+    [ ! -e "$dir/p.pfm" ] || fail "wrote an image" ;;
   time_budget_stops_photon_tracing)
     # --time 1 counts the photon tracing: a 5e7-photon phase ends after 1 s (under 3 s in all),
     # with a clear error and no image; --time that is not a positive finite number is refused.

@@ -6,7 +6,7 @@ foreach(case unknown_integrator unknown_integrator_in_file missing_scene malform
         path_time_budget resume_bad_checkpoint compare_reports_and_exits
         compare_lpe_reports_per_expression compare_against_two_scenes compare_reference photon_and_sppm
         gl_render_headless gl_too_many_lights gl_spot_exponent_beyond_opengl gl_no_context
-        sigint_stops_photon_tracing time_budget_stops_photon_tracing checkpoint_damaged_refused
+        sigint_stops_photon_tracing sigint_stops_loading time_budget_stops_photon_tracing checkpoint_damaged_refused
         resume_hint_is_a_command image_write_failure_rescued radiosity_export_failure_keeps_image
         output_is_not_an_input compare_bad_lists_and_outputs)
   add_test(NAME cli.${case}
@@ -28,7 +28,7 @@ endforeach()
 # Issue 17, the renderer's side (tests/cli/robust_test.sh): memory refused before allocating,
 # finite images from hostile values.
 foreach(case memory_photon memory_sppm memory_radiosity_patches memory_radiosity_patch_area
-        memory_radiosity_matrix memory_radiosity_links memory_film huge_emissive_sphere point_light_overflow
+        memory_radiosity_matrix memory_radiosity_links memory_film memory_dipole huge_emissive_sphere point_light_overflow
         photon_power_overflow radiosity_analytic_full untraceable_rays mutant_reproducers)
   add_test(NAME cli.robust.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/robust_test.sh $<TARGET_FILE:candela_cli> ${case})

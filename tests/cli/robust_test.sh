@@ -77,6 +77,13 @@ case $name in
   memory_film)  # 1000 x 1000 pixels x 68 bytes
     variant "pass"
     refused 6.8e5 "s.json: /camera/resolution" "1000 x 1000 film" -- render "$dir/s.json" --resolution 1000,1000 -o "$dir/o.png" ;;
+  memory_dipole)  # a sphere of area 0.50 at dipole_spacing 1e-4: 5.0e7 samples x 176 bytes
+    variant "s['materials']['skin'] = {'type': 'subsurface', 'sigma_a': [1, 1, 1], 'sigma_s': [10, 10, 10], 'method': 'dipole'}; s['shapes'].append({'type': 'sphere', 'center': [0, 1, 0], 'radius': 0.2, 'material': 'skin'}); s['render']['path'] = {'dipole_spacing': 1e-4}"
+    refused 8.8e7 "s.json: /render/path/dipole_spacing" "5.03e+07 subsurface irradiance samples on material 'skin'" -- render "$dir/s.json" -i path -o "$dir/o.png"
+    # 5e17 samples: more than any machine (and than size_t's count of them) without a limit.
+    "$bin" render "$dir/s.json" -i path --set path.dipole_spacing=1e-9 -q -o "$dir/o.png" > "$dir/out.txt" 2>&1
+    [ $? = 1 ] || fail "spacing 1e-9: not refused: $(cat "$dir/out.txt")"
+    grep -qF -- "--set path.dipole_spacing=1e-9: 5.03e+17 subsurface irradiance samples on material 'skin' (area 0.503 at spacing 1e-09) are too many (at most 1e10)" "$dir/out.txt" || fail "spacing 1e-9: $(cat "$dir/out.txt")" ;;
   # The issue's reproducers are refused at load (scene/scene_limits.h: exit 1 and the JSON
   # pointer); the largest values inside the limits render finite images.
   huge_emissive_sphere)  # radius 1e200: NaN in local and whitted before

@@ -24,6 +24,7 @@ std::vector<SettingSpec> dipole_settings_schema() {
 DipoleOptions dipole_options(const Scene& scene, const std::string& integrator) {
   DipoleOptions o;
   o.spacing = setting_number(scene, integrator, "dipole_spacing");
+  o.spacing_where = setting_location(scene, integrator, "dipole_spacing");
   o.max_solid_angle = setting_number(scene, integrator, "dipole_error");
   o.single = setting_bool(scene, integrator, "dipole_single");
   o.cache = setting_bool(scene, integrator, "dipole_cache");

@@ -1,9 +1,13 @@
 #include "candela/render/dipole_lighting.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 
+#include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/core/memory_budget.h"
 #include "candela/core/parallel.h"
 #include "candela/core/render_control.h"
 #include "candela/core/sampling.h"
@@ -60,6 +64,17 @@ void DipoleLighting::prepare(const Scene& scene, const Accel& accel, const Light
     const double area = surface_area(scene, material);
     if (!(area > 0.0)) continue;
     const double spacing = o.spacing > 0.0 ? o.spacing : automatic_spacing(*m, area);
+    // A spacing given far below the shape's size asks for area / spacing^2 samples: refused
+    // before allocating (core/memory_budget.h), each sample a SurfacePoint, an IrradianceSample
+    // and about one octree node (render/exitance_cache.h) of the same size.
+    const double count = std::ceil(area / (spacing * spacing));
+    const std::string what = fmt::format(
+        "{:.3g} subsurface irradiance samples on material '{}' (area {:.3g} at spacing {:.3g})",
+        count, scene.materials[mi].name, area, spacing);
+    if (!(count <= 1e10))
+      throw InputError(fmt::format("{}: {} are too many (at most 1e10)", o.spacing_where, what));
+    require_memory(count * (sizeof(SurfacePoint) + 2.0 * sizeof(IrradianceSample)),
+                   o.spacing_where, what, "a larger dipole_spacing, or 0 for the automatic one");
     const std::vector<SurfacePoint> points = sample_surface_points(
         scene, [&](int k) { return k == material; }, spacing, hash_combine(o.seed, mi));
     std::vector<IrradianceSample> samples(points.size());

@@ -19,6 +19,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "candela/core/rng.h"
@@ -41,6 +42,7 @@ struct DipoleOptions {
   uint64_t seed = 0;
   bool single = true;  // add the single-scattering term (Jensen et al. 2001 section 2.3)
   bool cache = true;   // interpolate M_o from its values at the samples (render/exitance_cache.h)
+  std::string spacing_where = "dipole_spacing";  // the setting, for the memory check's message
 };
 
 class DipoleLighting {

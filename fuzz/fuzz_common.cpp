@@ -9,6 +9,7 @@
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
 #include "candela/core/render_control.h"
+#include "candela/integrators/settings_schema.h"
 #include "candela/job/render_job.h"
 
 namespace candela::fuzz {
@@ -57,6 +58,11 @@ void render_tiny(Scene& scene, const std::string& integrator, const std::string&
   scene.render.spp = 1;
   scene.render.time_budget_s.reset();
   scene.render.max_depth = 3;
+  // The subsurface dipole at its coarsest (one irradiance sample per shape, no single-scattering
+  // term): its default 20 000 to 400 000 samples per material take seconds under ASan, and
+  // libFuzzer then spends its time on mutants of scenes/jade.json. Its code still runs.
+  apply_setting_override(scene, "path.dipole_spacing=1e30");
+  apply_setting_override(scene, "path.dipole_single=false");
   RenderControl control;
   control.threads = 1;
   control.time_budget_s = 5.0;

@@ -26,7 +26,8 @@ const std::string& temp_dir();
 std::string small_scene(const std::string& extra_shape,
                         const std::string& albedo = "[0.5,0.5,0.5]");
 
-// Renders `scene` 8x8 at 1 spp with `integrator` (max_depth 3, one thread) through
+// Renders `scene` 8x8 at 1 spp with `integrator` (max_depth 3, one thread, the subsurface
+// dipole with one irradiance sample per shape) through
 // render_scene (job/render_job.h), the CLI's path; `resume` is a checkpoint to continue.
 void render_tiny(Scene& scene, const std::string& integrator = "path",
                  const std::string& resume = "");

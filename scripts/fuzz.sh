@@ -6,6 +6,9 @@
 #   FUZZ_BUILD_DIR  build folder (default build-fuzz)
 #   FUZZ_JOBS       targets run at a time with `all` (default 2)
 #   FUZZ_NO_BUILD=1 run what is built
+#   FUZZ_RUNS       stop each target after this many executions (libFuzzer's -runs; SECONDS
+#                   still bounds the time): `FUZZ_RUNS=1000000 scripts/fuzz.sh all 86400` is the
+#                   long run of docs/RELIABILITY.md
 # New inputs go to BUILD/fuzz-corpus/TARGET (fuzz/corpus/TARGET are the committed seeds, read
 # only); crashes, timeouts (10 s) and out-of-memory inputs (2 GB) to BUILD/fuzz-crashes/TARGET/.
 # Exit status 1 if any target found one. docs/RELIABILITY.md has the targets and the results.
@@ -42,17 +45,18 @@ one() {
   local t=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   mkdir -p "$corpus" "$crashes"
   touch "$build/fuzz-$t.start"
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" \
     > "$build/fuzz-$t.log" 2>&1 || true
   local execs cov found
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$build/fuzz-$t.log" | tail -1 | cut -d' ' -f2)
   found=$(find "$crashes" -type f -newer "$build/fuzz-$t.start" | wc -l)  # this run's
-  printf 'fuzz %-11s %5ss  executions %10s  coverage %6s  crashes %s%s\n' "$t" "$seconds" \
+  local took=$(( $(date +%s) - $(stat -c %Y "$build/fuzz-$t.start") ))
+  printf 'fuzz %-11s %5ss  executions %10s  coverage %6s  crashes %s%s\n' "$t" "$took" \
     "${execs:-?}" "${cov:-?}" "$found" "$([ "$found" = 0 ] || echo " ($crashes; log $build/fuzz-$t.log)")"
 }
 export -f one
-export build seconds
+export build seconds FUZZ_RUNS
 printf '%s\n' $run | xargs -P "${FUZZ_JOBS:-2}" -I{} bash -c 'one {}' | tee "$build/fuzz-summary.txt"
 ! grep -q 'crashes [1-9]' "$build/fuzz-summary.txt"

@@ -8,7 +8,10 @@ endforeach()
 
 add_library(candela STATIC ${CANDELA_SOURCES})
 if(CANDELA_FUZZ)
-  target_compile_options(candela PRIVATE -fsanitize=fuzzer-no-link)  # coverage for fuzz/
+  # libFuzzer's coverage instrumentation for fuzz/, only in the files that read input
+  # (fuzz/coverage_allowlist.txt says which and why).
+  target_compile_options(candela PRIVATE -fsanitize=fuzzer-no-link
+    -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/fuzz/coverage_allowlist.txt)
 endif()
 if(CANDELA_SANITIZE)
   # oneTBB's concurrent_hash_map, instantiated by OpenVDB's headers here, downcasts its sentinel

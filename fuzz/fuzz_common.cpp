@@ -1,5 +1,6 @@
 #include "fuzz_common.h"
 
+#include <stdlib.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -16,6 +17,10 @@ namespace candela::fuzz {
 
 void init() {
   set_log_level(LogLevel::kQuiet);
+  // candela's own memory checks (core/memory_budget.h) below libFuzzer's -rss_limit_mb=2048 of
+  // scripts/fuzz.sh: an input asking for more is refused cleanly, as on a machine with 1 GB free,
+  // instead of counting as an out-of-memory crash.
+  setenv("CANDELA_MEMORY_LIMIT_BYTES", "1e9", 0);
   static ThreadLimit one_thread(1);
 }
 

@@ -1,16 +1,17 @@
 #!/usr/bin/env bash
 # Usage: scripts/sanitize.sh [asan|tsan]   (default asan; docs/RELIABILITY.md)
 #
-# asan (CI): g++ build into build-asan/ with AddressSanitizer + UndefinedBehaviorSanitizer, the
-# library at -O1 with line tables (-g1: stack traces keep file and line) and the test sources at
-# -O0 (tests/CMakeLists.txt); only the executables of `ctest -L unit` (target candela_unit_tests)
-# are built, not the CLI, the OpenGL tests or the benchmarks. The libFuzzer targets are
-# scripts/fuzz.sh's (clang, build-fuzz/), not run here.
+# asan (CI): one clang build into build-asan/ serves two checks. Everything is compiled with
+# AddressSanitizer + UndefinedBehaviorSanitizer, the library at -O1 with line tables (-g1: stack
+# traces keep file and line) and the test sources at -O0 (tests/CMakeLists.txt); the files of the
+# library that read input also carry libFuzzer's coverage instrumentation
+# (fuzz/coverage_allowlist.txt). Only the executables of `ctest -L unit` (target
+# candela_unit_tests) and the libFuzzer targets of fuzz/ are built, not the CLI, the OpenGL tests
+# or the benchmarks. It runs the unit tests, then every fuzz target for FUZZ_SECONDS (default 60)
+# seconds, two at a time (scripts/fuzz.sh), from the committed seed corpora.
 #
 # tsan: ThreadSanitizer build (clang) into build-tsan/ of the tests that render in parallel, run
-# on all cores (docs/RELIABILITY.md, "ThreadSanitizer": Debian's oneTBB is not instrumented, so its
-# fork-join synchronisation is invisible to TSan; scripts/tsan.supp says which reports are
-# suppressed and why). Not part of CI (.ci/run).
+# on all cores (docs/RELIABILITY.md, "ThreadSanitizer"). Not part of CI (.ci/run).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-asan}
@@ -20,40 +21,67 @@ command -v ccache > /dev/null && [ -n "${CCACHE_DIR:-}" ] && launcher=(-DCMAKE_C
 if [ "$mode" = tsan ]; then
   # clang 14 and its sanitizer runtimes (Debian 12), installed if missing.
   scripts/apt_install.sh clang libclang-rt-14-dev
-  tsan_tests="path_progressive_test local_render_test photon_map_test radiosity_unit_test"
+  # The tests that render in parallel, each executable with the gtest filter of its parallel
+  # tests ("*" = all; the long statistical agreements are left out: minutes under TSan, and the
+  # same parallel code runs in the small tests): tiles and progressive passes, time budgets and
+  # checkpoints (path_progressive, path, render_kernel), local and whitted, photon tracing, the
+  # kd-tree and the irradiance cache (photon_map, photon_emission, photon_density), photon and
+  # sppm on one and two threads (photon), form factors and solvers on oneTBB (radiosity_unit),
+  # and the LPE layers of each integrator.
+  tsan_runs=(
+    "path_progressive_test:*" "local_render_test:*" "whitted_test:*" "render_kernel_test:*"
+    "photon_map_test:*" "photon_emission_test:*" "photon_density_test:*" "radiosity_unit_test:*"
+    "path_lpe_test:*" "whitted_lpe_test:*"
+    "path_test:PathFurnace.*:PathClosedSphere.*:PathMedia.*:PathSubsurface.FurnaceWithANonAbsorbingSphere"
+    "photon_test:*SameImageOnOneAndTwoThreads:SppmConvergence.*:PhotonDirectVisualisation.*:PhotonMediaVacuum.*"
+  )
+  tsan_tests=$(printf '%s\n' "${tsan_runs[@]}" | cut -d: -f1 | tr '\n' ' ')
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCANDELA_SANITIZE_THREAD=ON -DCANDELA_WERROR=ON \
     -DCANDELA_BUILD_BENCH=OFF "${launcher[@]}"
+  # shellcheck disable=SC2086
   cmake --build build-tsan --target $tsan_tests
-  export TSAN_OPTIONS="halt_on_error=0:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp"
+  # exitcode=66: a TSan report fails the executable even when its tests pass.
+  export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp"
   status=0
-  for t in $tsan_tests; do
-    echo "tsan: $t"
-    build-tsan/tests/$t || status=1
+  for run in "${tsan_runs[@]}"; do
+    t=${run%%:*} filter=${run#*:}
+    echo "tsan: $t --gtest_filter=$filter"
+    build-tsan/tests/$t --gtest_filter="$filter" --gtest_brief=1 || status=1
   done
+  [ $status = 0 ] && echo "tsan: no reports" || echo "tsan: reports or failures above"
   exit $status
 fi
 [ "$mode" = asan ] || { echo "usage: scripts/sanitize.sh [asan|tsan]" >&2; exit 2; }
 
-# g++'s ASan + UBSan for the unit tests: measured in CI at 7 min for the tests. A clang build
-# with libFuzzer's coverage instrumentation serving the fuzz targets too was tried (2026-12-18):
-# its unit tests took 759 s instead of 437 s (trace-cmp instrumentation in the library, and
-# LpeRandom's std::regex comparisons past a 400 s timeout), which with the fuzz runs does not fit
-# CI's 40 minutes; the fuzz targets run from scripts/fuzz.sh (clang, build-fuzz/) instead.
-cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCANDELA_SANITIZE=ON \
-  -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  "${launcher[@]}"
-cmake --build build-asan --target candela_unit_tests
+# clang 14 and its sanitizer and libFuzzer runtimes (Debian 12), installed if missing (CI runs
+# in a fresh clone as root after scripts/setup.sh).
+scripts/apt_install.sh clang libclang-rt-14-dev
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCANDELA_SANITIZE=ON -DCANDELA_FUZZ=ON \
+  -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF "${launcher[@]}"
+cmake --build build-asan --target candela_unit_tests candela_fuzz_targets
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Left out here (they run in scripts/test.sh): the renders of whole imported Cornell boxes against
-# references and against each other, which exercise the integrators (already covered here) for
-# tens of seconds each under ASan; the importers' parsing is covered by their small tests. Likewise
-# the renders at default settings (*Defaults.*: millions of photons, 64 passes), whose code the
-# small tests of each integrator cover; and the statistical agreement tests of photon, sppm and
-# radiosity with path (PhotonCaustic.CausticRegionAgreesWithPath 105 s under ASan,
-# RadiosityCornellBox.AgreesWithPathInImageAndBlockMeans 57 s, PhotonCornellBox.PhotonAndSppm...
-# 45 s, PhotonLpe.CausticPathsAgreeWithPath 42 s): they check statistics, not memory, and the
-# Release ctest runs them; their code paths are covered here by the small tests of each integrator.
+# Left out here (they run in scripts/test.sh, the Release ctest): tests that check statistics or
+# agreement between methods rather than memory, whose code paths the small tests of each
+# integrator cover here, and which take tens of seconds each under ASan (clang 14, this build,
+# 2 cores, 2026-12-18):
+# - the renders of whole imported Cornell boxes against references and against each other
+#   (Interchange.*, Import*Cornell.*, ImportMitsubaRender.BitterliCornell*) and the renders at
+#   default settings (*Defaults.*: millions of photons, 64 passes);
+# - the agreement of photon, sppm, radiosity and subsurface methods with path or with each other
+#   (*Agreement.*, *AgreesWithPath*, *AgainstPath.*, PhotonCaustic 105 s, RadiosityCornellBox 57 s,
+#   PhotonCornellBox 45 s, PhotonLpe.CausticPaths 42 s, PhotonMediaAgreement 31 s,
+#   SubsurfaceAgreement 50 s in all, RadiosityHierarchical.AgreesWithTheFullMatrix 51 s), the
+#   Cornell box against its reference (PathCornellBox 19 s) and Compare's 5 % detection (21 s);
+# - RadiositySolvers.CubeWithOneEmittingFaceGivesTheTabulatedRadiosities (83 s: the three solvers
+#   at 6 x 2^12 patches; the solvers' other tests run here);
+# - LpeRandom's comparisons with std::regex: its backtracking matcher (header code in the test)
+#   takes over 400 s each under clang's ASan (30 s under g++'s, 163 s even at -O1); the automata
+#   they check run here in the other LPE tests and in the lpe fuzz target.
 ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit --timeout 400 \
-  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.|PhotonCaustic\.CausticRegionAgreesWithPath|RadiosityCornellBox\.AgreesWithPath|PhotonCornellBox\.PhotonAndSppmAgreeWithPath|PhotonLpe\.CausticPathsAgreeWithPath)'
+  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.|[A-Za-z]*Agreement\.|[A-Za-z]*\.[A-Za-z]*AgreesWithPath|[A-Za-z]*AgainstPath\.|PhotonCaustic\.CausticRegionAgreesWithPath|RadiosityCornellBox\.AgreesWithPath|PhotonCornellBox\.PhotonAndSppmAgreeWithPath|PhotonLpe\.CausticPathsAgreeWithPath|RadiosityHierarchical\.AgreesWithTheFullMatrix|PathCornellBox\.ImageMeanMatchesTheReference|Compare\.AFivePercentAlbedoChangeIsFlagged|RadiositySolvers\.CubeWithOneEmittingFace|LpeRandom\.(AutomatonAgreesWithStdRegex|EveryBitOfAMultiExpressionAutomatonAgreesWithItsRegex))'
+# Every libFuzzer target for FUZZ_SECONDS, two at a time, from the committed seed corpora
+# (scripts/fuzz.sh; a crash, a timeout or an out-of-memory input fails CI).
+FUZZ_BUILD_DIR=build-asan FUZZ_NO_BUILD=1 FUZZ_JOBS=2 scripts/fuzz.sh all "${FUZZ_SECONDS:-60}"

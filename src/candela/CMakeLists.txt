@@ -19,6 +19,12 @@ if(CANDELA_SANITIZE)
   # clang's UBSan alignment check stops at. Only this check, only in this file.
   set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/scene/vdb_file.cpp PROPERTIES
                               COMPILE_OPTIONS -fno-sanitize=alignment)
+  # stb_image (Debian's header, compiled here) calls memcpy(NULL, src, 0) for a PNG whose IDAT
+  # chunk is empty (stbi__getn; fuzz/regressions/image/png_empty_idat.png): a valid file, and a
+  # copy of nothing that glibc does not touch, but UBSan's nonnull-attribute check stops at it.
+  # Only this check, only in this file.
+  set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/image/image_stb.cpp PROPERTIES
+                              COMPILE_OPTIONS -fno-sanitize=nonnull-attribute)
 endif()
 target_include_directories(candela PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_include_directories(candela SYSTEM PRIVATE ${STB_INCLUDE_DIR})

@@ -1,6 +1,7 @@
 // Corrupted texture files (issue 17): a NaN/inf texel, a truncated file of every format, and
 // magnitudes that would overflow a float film, each a one-line error naming the file pointer.
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -25,6 +26,18 @@ std::string bytes_of(const std::filesystem::path& p) {
 
 void write_bytes(const std::filesystem::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
+}
+
+// The InputError message of f(); a test failure if it throws none.
+template <class F>
+std::string error_of_call(F f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
 }
 
 // A 16 x 16 image with varied values (so that compressed formats have real data to lose).
@@ -86,6 +99,44 @@ TEST(TextureCorruption, TextureScaleAndReflectanceImageAreBounded) {
   EXPECT_TRUE(contains(error_of(with_texture("big.pfm"), (dir.path() / "s.json").string()),
                        "/materials/white/albedo/file: expected a reflectance image with every "
                        "value <= 1000"));
+}
+
+// What fuzz/fuzz_image found (fuzz/regressions/image/): each file ends in one clean error.
+TEST(TextureCorruption, FuzzRegressionsAreCleanErrors) {
+  const std::filesystem::path dir =
+      std::filesystem::path(CANDELA_SOURCE_DIR) / "fuzz/regressions/image";
+  // OpenEXR allocated the 1.6 GB that the mutated 'channels' attribute declares before reading
+  // it; the headers are now checked against the file's length first.
+  const std::string exr = (dir / "exr_attribute_beyond_the_file.exr").string();
+  EXPECT_TRUE(contains(error_of_call([&] { read_image(exr); }),
+                       "corrupt EXR header: attribute 'channel' declares 1677918208 bytes, 209 "
+                       "remain (231 bytes in the file)"));
+  // An empty IDAT chunk: stb_image's memcpy(NULL, src, 0) stopped UBSan (nonnull-attribute) in
+  // the fuzz build before stb refused the file's mutated chunk.
+  const std::string png = (dir / "png_empty_idat.png").string();
+  EXPECT_TRUE(contains(error_of_call([&] { read_image(png); }), "unknown PNG chunk type"));
+}
+
+// The pixels a header declares must fit in memory before a decoder allocates them (stb and
+// OpenEXR allocate from the header alone): with the limit lowered below a 16 x 16 image, every
+// format is refused with the estimate.
+TEST(TextureCorruption, DecodedImageMustFitInMemory) {
+  TempDir dir;
+  for (const char* ext : {"png", "exr"}) {
+    const std::string name = (dir.path() / (std::string("t.") + ext)).string();
+    write_image(name, test_image());
+    setenv("CANDELA_MEMORY_LIMIT_BYTES", "1000", 1);
+    const std::string e = error_of_call([&] { read_image(name); });
+    unsetenv("CANDELA_MEMORY_LIMIT_BYTES");
+    EXPECT_TRUE(contains(e, "16 x 16 pixels need about")) << ext << ": " << e;
+    EXPECT_NO_THROW(read_image(name)) << ext;
+  }
+  const std::string hdr =
+      (std::filesystem::path(CANDELA_SOURCE_DIR) / "scenes/env/sky.hdr").string();
+  setenv("CANDELA_MEMORY_LIMIT_BYTES", "1000", 1);
+  const std::string e = error_of_call([&] { read_image(hdr); });
+  unsetenv("CANDELA_MEMORY_LIMIT_BYTES");
+  EXPECT_TRUE(contains(e, "pixels need about")) << e;
 }
 
 }  // namespace

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "candela/core/memory_budget.h"
 #include "candela/image/image_formats.h"
 
 namespace candela::image_format {
@@ -44,6 +45,54 @@ class MemoryIStream : public Imf::IStream {
   std::string_view bytes_;
   uint64_t pos_ = 0;
 };
+
+// The headers of an EXR file, checked before OpenEXR reads them ("The OpenEXR File Layout",
+// openexr.com: the magic number, a 4-byte version field whose bit 12 marks a multi-part file,
+// then per part a header of attributes "name\0type\0" + int32 size + value, ended by a null
+// byte; a multi-part file ends its headers with an empty one). OpenEXR 3.1 allocates what each
+// attribute's size field declares before reading it: a 231-byte file declaring 1.5 GB (found by
+// fuzz/fuzz_image) took a second and 1.5 GB. Sizes beyond the end of the file are refused.
+void check_exr_headers(std::string_view bytes) {
+  const auto truncated = [&](const std::string& what) {
+    return std::runtime_error(
+        fmt::format("corrupt EXR header: {} ({} bytes in the file)", what, bytes.size()));
+  };
+  if (bytes.size() < 8) throw truncated("no version field");
+  uint32_t version = 0;
+  std::memcpy(&version, bytes.data() + 4, 4);  // little-endian, as the file layout
+  const bool multipart = (version & 0x1000u) != 0;
+  size_t pos = 8;
+  const auto name_at = [&](const char* what) {
+    const size_t end = bytes.find('\0', pos);
+    if (end == std::string_view::npos || end - pos > 255)
+      throw truncated(fmt::format("an attribute {} without its null byte at byte {}", what, pos));
+    std::string name(bytes.substr(pos, end - pos));
+    pos = end + 1;
+    return name;
+  };
+  for (int part = 0;; ++part) {
+    if (pos >= bytes.size()) throw truncated(fmt::format("header {} ends early", part));
+    if (multipart && part > 0 && bytes[pos] == '\0') return;  // the empty header: the end
+    while (true) {
+      if (pos >= bytes.size()) throw truncated(fmt::format("header {} ends early", part));
+      if (bytes[pos] == '\0') {
+        ++pos;
+        break;
+      }
+      const std::string name = name_at("name");
+      name_at("type");
+      if (bytes.size() - pos < 4) throw truncated(fmt::format("attribute '{}' has no size", name));
+      int32_t size = 0;
+      std::memcpy(&size, bytes.data() + pos, 4);
+      pos += 4;
+      if (size < 0 || static_cast<size_t>(size) > bytes.size() - pos)
+        throw truncated(fmt::format("attribute '{}' declares {} bytes, {} remain", name, size,
+                                    bytes.size() - pos));
+      pos += static_cast<size_t>(size);
+    }
+    if (!multipart) return;
+  }
+}
 
 }  // namespace
 
@@ -85,6 +134,7 @@ std::string encode_exr(const Image& image, const std::vector<ImageLayer>& layers
 }
 
 bool exr_has_layer(std::string_view bytes, const std::string& name, const std::string& layer) {
+  check_exr_headers(bytes);
   MemoryIStream stream(bytes, name);
   Imf::InputFile file(stream);
   const Imf::ChannelList& channels = file.header().channels();
@@ -92,6 +142,7 @@ bool exr_has_layer(std::string_view bytes, const std::string& name, const std::s
 }
 
 Image decode_exr(std::string_view bytes, const std::string& name, const std::string& layer) {
+  check_exr_headers(bytes);
   MemoryIStream stream(bytes, name);
   Imf::InputFile file(stream);
   const Imath::Box2i window = file.header().dataWindow();
@@ -126,6 +177,10 @@ Image decode_exr(std::string_view bytes, const std::string& name, const std::str
           fmt::format("EXR channel {} is subsampled, which is unsupported", n));
   }
 
+  // Compressed pixel data can hold far more pixels than bytes: the image itself (3 floats a
+  // pixel) must fit in memory (core/memory_budget.h).
+  require_memory(static_cast<double>(width) * static_cast<double>(height) * kPixelStride, name,
+                 fmt::format("the EXR data window of {} x {} pixels", width, height));
   Image image(static_cast<int>(width), static_cast<int>(height));
   char* base = reinterpret_cast<char*>(image.rgb.data());
   const size_t row_stride = kPixelStride * static_cast<size_t>(width);

@@ -23,6 +23,7 @@
 
 #include <fmt/format.h>
 
+#include "candela/core/memory_budget.h"
 #include "candela/image/image_formats.h"
 #include "candela/image/image_io.h"
 
@@ -60,6 +61,15 @@ Image to_image(const T* pixels, int width, int height, F to_linear) {
   return image;
 }
 
+// stb allocates what a header declares before decoding (up to 2^31 bytes from a few header
+// bytes): the decoded image and candela's copy of it must fit in memory (core/memory_budget.h).
+void require_decode_memory(std::string_view bytes, int length, double stb_bytes_per_pixel) {
+  int width = 0, height = 0, channels = 0;
+  if (!stbi_info_from_memory(stb_bytes(bytes), length, &width, &height, &channels)) return;
+  require_memory(static_cast<double>(width) * height * (stb_bytes_per_pixel + 3 * sizeof(float)),
+                 "the image", fmt::format("{} x {} pixels", width, height));
+}
+
 }  // namespace
 
 std::string encode_png(const Image& image, double exposure, bool srgb) {
@@ -82,7 +92,9 @@ std::string encode_png(const Image& image, double exposure, bool srgb) {
 Image decode_sdr(std::string_view bytes) {
   const int length = checked_length(bytes);
   int width = 0, height = 0, channels_in_file = 0;
-  if (stbi_is_16_bit_from_memory(stb_bytes(bytes), length)) {
+  const bool sixteen = stbi_is_16_bit_from_memory(stb_bytes(bytes), length) != 0;
+  require_decode_memory(bytes, length, sixteen ? 6.0 : 3.0);
+  if (sixteen) {
     std::unique_ptr<stbi_us, StbiFree> pixels(
         stbi_load_16_from_memory(stb_bytes(bytes), length, &width, &height, &channels_in_file, 3));
     return to_image(pixels.get(), width, height, [](stbi_us code) {
@@ -102,6 +114,7 @@ Image decode_hdr(std::string_view bytes) {
   // stbi_loadf would also accept an 8-bit file and undo an assumed gamma of 2.2; refuse that.
   if (!stbi_is_hdr_from_memory(stb_bytes(bytes), length))
     throw std::runtime_error("not a Radiance HDR (RGBE) file");
+  require_decode_memory(bytes, length, 3 * sizeof(float));
   // stb's RGBE reader takes bytes past the end as 0 and says nothing, so a truncated file would
   // decode to black rows. Decode from a copy with 4 padding bytes (one flat RGBE pixel): if the
   // decoder read into them, the pixel data ran past the end of the file.

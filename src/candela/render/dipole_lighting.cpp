@@ -73,8 +73,8 @@ void DipoleLighting::prepare(const Scene& scene, const Accel& accel, const Light
         count, scene.materials[mi].name, area, spacing);
     if (!(count <= 1e10))
       throw InputError(fmt::format("{}: {} are too many (at most 1e10)", o.spacing_where, what));
-    require_memory(count * (sizeof(SurfacePoint) + 2.0 * sizeof(IrradianceSample)),
-                   o.spacing_where, what, "a larger dipole_spacing, or 0 for the automatic one");
+    require_memory(count * (sizeof(SurfacePoint) + 2.0 * sizeof(IrradianceSample)), o.spacing_where,
+                   what, "a larger dipole_spacing, or 0 for the automatic one");
     const std::vector<SurfacePoint> points = sample_surface_points(
         scene, [&](int k) { return k == material; }, spacing, hash_combine(o.seed, mi));
     std::vector<IrradianceSample> samples(points.size());

@@ -40,10 +40,18 @@ if [ "$mode" = tsan ]; then
     -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCANDELA_SANITIZE_THREAD=ON -DCANDELA_WERROR=ON \
     -DCANDELA_BUILD_BENCH=OFF "${launcher[@]}"
   # shellcheck disable=SC2086
-  cmake --build build-tsan --target $tsan_tests
+  cmake --build build-tsan --target $tsan_tests tsan_canary
   # exitcode=66: a TSan report fails the executable even when its tests pass.
   export TSAN_OPTIONS="halt_on_error=0:exitcode=66:second_deadlock_stack=1:suppressions=$PWD/scripts/tsan.supp"
   status=0
+  # The self-check: a deliberate race in candela's loops must be reported (tests/tsan).
+  if build-tsan/tests/tsan_canary > build-tsan/tsan_canary.log 2>&1; then
+    echo "tsan: the canary's deliberate race was not reported: TSan sees nothing"; status=1
+  elif grep -q "WARNING: ThreadSanitizer: data race" build-tsan/tsan_canary.log; then
+    echo "tsan: the canary's deliberate race was reported (build-tsan/tsan_canary.log)"
+  else
+    echo "tsan: the canary failed without a report: $(tail -3 build-tsan/tsan_canary.log)"; status=1
+  fi
   for run in "${tsan_runs[@]}"; do
     t=${run%%:*} filter=${run#*:}
     echo "tsan: $t --gtest_filter=$filter"

@@ -43,3 +43,10 @@ add_test(NAME layers
 set_tests_properties(layers PROPERTIES LABELS unit)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/gl/gl.cmake)
+
+# The ThreadSanitizer run's self-check (scripts/sanitize.sh tsan): a deliberate race that TSan
+# must report. Not a ctest test: it is meant to fail.
+if(CANDELA_SANITIZE_THREAD)
+  add_executable(tsan_canary ${CMAKE_CURRENT_SOURCE_DIR}/tsan/tsan_canary.cpp)
+  target_link_libraries(tsan_canary PRIVATE candela)
+endif()

@@ -12,6 +12,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/core/tbb_loops.h"
 #include "candela/geometry/intersect.h"
 #include "candela/geometry/triangle_hit.h"
 #include "candela/scene/transform.h"
@@ -250,7 +251,15 @@ struct Accel::Impl {
 };
 
 Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+#ifdef CANDELA_TSAN
+  // ThreadSanitizer build (core/tbb_loops.h): Embree builds its BVHs on the calling thread.
+  // Its oneTBB workers run uninstrumented code whose synchronisation TSan cannot see, so their
+  // allocations and candela's bounds callbacks on them were reported as races (docs/RELIABILITY.md,
+  // "ThreadSanitizer"); traversal, which candela's threads run, is the same either way.
+  impl_->device = rtcNewDevice("threads=1");
+#else
   impl_->device = rtcNewDevice(nullptr);
+#endif
   if (!impl_->device) throw std::runtime_error("Embree: rtcNewDevice failed");
   rtcSetDeviceErrorFunction(impl_->device, embree_error, nullptr);
   impl_->scene = rtcNewScene(impl_->device);

@@ -10,8 +10,13 @@ add_library(candela STATIC ${CANDELA_SOURCES})
 if(CANDELA_FUZZ)
   # libFuzzer's coverage instrumentation for fuzz/, only in the files that read input
   # (fuzz/coverage_allowlist.txt says which and why).
+  # The list's hash is on the command line, so that editing it reconfigures and recompiles (the
+  # compiler reads the file, which neither ninja nor ccache would otherwise know).
+  set(allowlist ${PROJECT_SOURCE_DIR}/fuzz/coverage_allowlist.txt)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${allowlist})
+  file(MD5 ${allowlist} allowlist_md5)
   target_compile_options(candela PRIVATE -fsanitize=fuzzer-no-link
-    -fsanitize-coverage-allowlist=${PROJECT_SOURCE_DIR}/fuzz/coverage_allowlist.txt)
+    -fsanitize-coverage-allowlist=${allowlist} -DCANDELA_COVERAGE_ALLOWLIST=${allowlist_md5})
 endif()
 if(CANDELA_SANITIZE)
   # oneTBB's concurrent_hash_map, instantiated by OpenVDB's headers here, downcasts its sentinel

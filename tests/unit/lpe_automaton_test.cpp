@@ -3,6 +3,8 @@
 // early termination, and the limits.
 #include <gtest/gtest.h>
 
+#include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -195,6 +197,23 @@ TEST(LpeAutomaton, ExponentialBlowUpIsAnInputError) {
   EXPECT_THROW(Automaton(e, Direction::kLightToEye), InputError);
   // Read the other way the same language needs only a counter.
   EXPECT_LT(Automaton(e, Direction::kEyeToLight).state_count(), 40);
+}
+
+// What fuzz/fuzz_lpe found (fuzz/regressions/lpe/): an expression whose eye-to-light automaton
+// has 23 095 states took 38 s to compile in the fuzz build (a libFuzzer timeout) and 0.67 s in
+// Release, most of it in std::map's lexicographic comparisons of state sets; the subset
+// construction now hashes them. The minimal DFA of a language is unique (Myhill-Nerode), so
+// any correct construction gives the state counts that the std::map version gave: 23 095 and
+// 883.
+TEST(LpeAutomaton, FuzzBlowUpCompilesToTheSameMinimalAutomata) {
+  std::ifstream in(std::string(CANDELA_SOURCE_DIR) +
+                   "/fuzz/regressions/lpe/blowup_23095_states.lpe");
+  std::stringstream text;
+  text << in.rdbuf();
+  ASSERT_FALSE(text.str().empty());
+  const Expression e = Expression::parse(text.str());
+  EXPECT_EQ(Automaton(e, Direction::kEyeToLight).state_count(), 23095);
+  EXPECT_EQ(Automaton(e, Direction::kLightToEye).state_count(), 883);
 }
 
 }  // namespace

@@ -16,7 +16,9 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <map>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -91,23 +93,51 @@ class NfaBuilder {
   std::vector<NfaState> states_;
 };
 
-// The epsilon closure of `set`, sorted.
-void close(const std::vector<NfaState>& nfa, std::vector<int>* set, std::vector<char>* seen) {
-  std::vector<int> stack = *set;
-  for (int s : stack) (*seen)[static_cast<size_t>(s)] = 1;
-  while (!stack.empty()) {
-    const int s = stack.back();
-    stack.pop_back();
+// The epsilon closure of `set`, sorted. `stack` is scratch space (kept between calls: the
+// subset construction calls this once per state and event).
+void close(const std::vector<NfaState>& nfa, std::vector<int>* set, std::vector<char>* seen,
+           std::vector<int>* stack) {
+  stack->assign(set->begin(), set->end());
+  for (int s : *stack) (*seen)[static_cast<size_t>(s)] = 1;
+  while (!stack->empty()) {
+    const int s = stack->back();
+    stack->pop_back();
     for (int t : nfa[static_cast<size_t>(s)].epsilon) {
       if ((*seen)[static_cast<size_t>(t)]) continue;
       (*seen)[static_cast<size_t>(t)] = 1;
       set->push_back(t);
-      stack.push_back(t);
+      stack->push_back(t);
     }
   }
   for (int s : *set) (*seen)[static_cast<size_t>(s)] = 0;
   std::sort(set->begin(), set->end());
 }
+
+// FNV-1a over a sorted NFA state set: the subset construction's lookup of the sets it has seen
+// (a hash table, not a std::map ordered by lexicographic comparison of the sets, which made
+// an expression of 23 000 states take 0.67 s and most of it in those comparisons).
+struct StateSetHash {
+  size_t operator()(const std::vector<int>& set) const {
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (int s : set) {
+      h ^= static_cast<uint32_t>(s);
+      h *= 0x100000001b3ULL;
+    }
+    return static_cast<size_t>(h);
+  }
+};
+
+// The same over a state's signature in the partition refinement below.
+struct SignatureHash {
+  size_t operator()(const std::array<int, kEventCount + 1>& signature) const {
+    uint64_t h = 0xcbf29ce484222325ULL;
+    for (int b : signature) {
+      h ^= static_cast<uint32_t>(b);
+      h *= 0x100000001b3ULL;
+    }
+    return static_cast<size_t>(h);
+  }
+};
 
 struct Dfa {
   std::vector<std::array<int, kEventCount>> next;  // -1: no state (dead)
@@ -116,42 +146,45 @@ struct Dfa {
 
 Dfa determinise(const std::vector<NfaState>& nfa, int nfa_start) {
   Dfa dfa;
-  std::map<std::vector<int>, int> ids;
+  std::unordered_map<std::vector<int>, int, StateSetHash> ids;
   std::vector<std::vector<int>> sets;
   std::vector<char> seen(nfa.size(), 0);
-  auto intern = [&](std::vector<int> set) {
+  std::vector<int> stack;  // close()'s scratch space
+  // The state of `set`, a new one (copied) the first time the set is met.
+  auto intern = [&](const std::vector<int>& set) {
     if (set.empty()) return -1;
-    const auto [it, inserted] = ids.try_emplace(set, static_cast<int>(sets.size()));
-    if (inserted) {
-      if (static_cast<int>(sets.size()) >= Automaton::kMaxStates)
-        throw InputError(fmt::format(
-            "light path expressions: the automaton would have more than {} states; write "
-            "simpler expressions",
-            Automaton::kMaxStates));
-      uint64_t accept = 0;
-      for (int s : set)
-        if (nfa[static_cast<size_t>(s)].tag >= 0)
-          accept |= uint64_t{1} << nfa[static_cast<size_t>(s)].tag;
-      sets.push_back(std::move(set));
-      dfa.next.emplace_back();
-      dfa.accepting.push_back(accept);
-    }
-    return it->second;
+    if (const auto it = ids.find(set); it != ids.end()) return it->second;
+    if (static_cast<int>(sets.size()) >= Automaton::kMaxStates)
+      throw InputError(
+          fmt::format("light path expressions: the automaton would have more than {} states; write "
+                      "simpler expressions",
+                      Automaton::kMaxStates));
+    uint64_t accept = 0;
+    for (int s : set)
+      if (nfa[static_cast<size_t>(s)].tag >= 0)
+        accept |= uint64_t{1} << nfa[static_cast<size_t>(s)].tag;
+    const int id = static_cast<int>(sets.size());
+    ids.emplace(set, id);
+    sets.push_back(set);
+    dfa.next.emplace_back();
+    dfa.accepting.push_back(accept);
+    return id;
   };
   std::vector<int> start = {nfa_start};
-  close(nfa, &start, &seen);
-  intern(std::move(start));
+  close(nfa, &start, &seen, &stack);
+  intern(start);
+  std::vector<int> target;
   for (size_t d = 0; d < sets.size(); ++d) {
     for (int e = 0; e < kEventCount; ++e) {
-      std::vector<int> target;
+      target.clear();
       for (int s : sets[d]) {
         const NfaState& n = nfa[static_cast<size_t>(s)];
         if (n.events & (1u << e)) target.push_back(n.next);
       }
       std::sort(target.begin(), target.end());
       target.erase(std::unique(target.begin(), target.end()), target.end());
-      close(nfa, &target, &seen);
-      const int id = intern(std::move(target));  // may grow sets and dfa.next
+      close(nfa, &target, &seen, &stack);
+      const int id = intern(target);  // may grow sets and dfa.next
       dfa.next[d][static_cast<size_t>(e)] = id;
     }
   }
@@ -207,7 +240,7 @@ int minimise(const Dfa& dfa, std::vector<int>* block) {
   int count = 0;
   for (int b : *block) count = std::max(count, b + 1);
   for (;;) {
-    std::map<std::array<int, kEventCount + 1>, int> by_signature;
+    std::unordered_map<std::array<int, kEventCount + 1>, int, SignatureHash> by_signature;
     std::vector<int> refined(n);
     for (size_t s = 0; s < n; ++s) {
       std::array<int, kEventCount + 1> signature;

@@ -71,6 +71,7 @@ void write_patches_ply(const std::string& path, const PatchMesh& mesh,
   if (!out) throw InputError(fmt::format("radiosity.export: cannot write '{}'", path));
   out.write(header.data(), static_cast<std::streamsize>(header.size()));
   out.write(body.data(), static_cast<std::streamsize>(body.size()));
+  out.close();  // the last buffered bytes: a full disk may refuse them only here
   if (!out) throw InputError(fmt::format("radiosity.export: error writing '{}'", path));
 }
 

@@ -113,26 +113,16 @@ void close(const std::vector<NfaState>& nfa, std::vector<int>* set, std::vector<
   std::sort(set->begin(), set->end());
 }
 
-// FNV-1a over a sorted NFA state set: the subset construction's lookup of the sets it has seen
-// (a hash table, not a std::map ordered by lexicographic comparison of the sets, which made
-// an expression of 23 000 states take 0.67 s and most of it in those comparisons).
-struct StateSetHash {
-  size_t operator()(const std::vector<int>& set) const {
+// FNV-1a over a sequence of ints: the subset construction's sorted NFA state sets and the
+// partition refinement's state signatures are looked up in hash tables (not std::maps ordered
+// by lexicographic comparison, which made an expression of 23 000 states take 0.67 s, most of
+// it in those comparisons).
+struct IntsHash {
+  template <class Ints>
+  size_t operator()(const Ints& ints) const {
     uint64_t h = 0xcbf29ce484222325ULL;
-    for (int s : set) {
-      h ^= static_cast<uint32_t>(s);
-      h *= 0x100000001b3ULL;
-    }
-    return static_cast<size_t>(h);
-  }
-};
-
-// The same over a state's signature in the partition refinement below.
-struct SignatureHash {
-  size_t operator()(const std::array<int, kEventCount + 1>& signature) const {
-    uint64_t h = 0xcbf29ce484222325ULL;
-    for (int b : signature) {
-      h ^= static_cast<uint32_t>(b);
+    for (int v : ints) {
+      h ^= static_cast<uint32_t>(v);
       h *= 0x100000001b3ULL;
     }
     return static_cast<size_t>(h);
@@ -146,7 +136,7 @@ struct Dfa {
 
 Dfa determinise(const std::vector<NfaState>& nfa, int nfa_start) {
   Dfa dfa;
-  std::unordered_map<std::vector<int>, int, StateSetHash> ids;
+  std::unordered_map<std::vector<int>, int, IntsHash> ids;
   std::vector<std::vector<int>> sets;
   std::vector<char> seen(nfa.size(), 0);
   std::vector<int> stack;  // close()'s scratch space
@@ -240,7 +230,7 @@ int minimise(const Dfa& dfa, std::vector<int>* block) {
   int count = 0;
   for (int b : *block) count = std::max(count, b + 1);
   for (;;) {
-    std::unordered_map<std::array<int, kEventCount + 1>, int, SignatureHash> by_signature;
+    std::unordered_map<std::array<int, kEventCount + 1>, int, IntsHash> by_signature;
     std::vector<int> refined(n);
     for (size_t s = 0; s < n; ++s) {
       std::array<int, kEventCount + 1> signature;

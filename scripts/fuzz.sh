@@ -10,7 +10,9 @@
 #                   still bounds the time): `FUZZ_RUNS=1000000 scripts/fuzz.sh all 86400` is the
 #                   long run of docs/RELIABILITY.md
 # New inputs go to BUILD/fuzz-corpus/TARGET (fuzz/corpus/TARGET are the committed seeds, read
-# only); crashes, timeouts (10 s) and out-of-memory inputs (2 GB) to BUILD/fuzz-crashes/TARGET/.
+# only); crashes, timeouts (30 s: a hang; ASan + UBSan + coverage make candela 15 to 60 times
+# slower than Release, so 30 s here is 0.5 to 2 s of Release work) and out-of-memory inputs
+# (2 GB) to BUILD/fuzz-crashes/TARGET/.
 # Exit status 1 if any target found one. docs/RELIABILITY.md has the targets and the results.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -45,7 +47,7 @@ one() {
   local t=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   mkdir -p "$corpus" "$crashes"
   touch "$build/fuzz-$t.start"
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout=10 -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout=30 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" \
     > "$build/fuzz-$t.log" 2>&1 || true
   local execs cov found

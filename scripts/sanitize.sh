@@ -83,8 +83,9 @@ export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 #   PhotonCornellBox 45 s, PhotonLpe.CausticPaths 42 s, PhotonMediaAgreement 31 s,
 #   SubsurfaceAgreement 50 s in all, RadiosityHierarchical.AgreesWithTheFullMatrix 51 s), the
 #   Cornell box against its reference (PathCornellBox 19 s) and Compare's 5 % detection (21 s);
-# - RadiositySolvers.CubeWithOneEmittingFaceGivesTheTabulatedRadiosities (83 s: the three solvers
-#   at 6 x 2^12 patches; the solvers' other tests run here);
+# - RadiositySolvers.CubeWithOneEmittingFaceGivesTheTabulatedRadiosities (83 s: area-to-area form
+#   factors of 6 patches by a 16 x 16 Gauss rule, hemicubes at 256 on 8 x 8 points and ray casting,
+#   each solved; the form-factor methods' and the solvers' other tests run here);
 # - LpeRandom's comparisons with std::regex: its backtracking matcher (header code in the test)
 #   takes over 400 s each under clang's ASan (30 s under g++'s, 163 s even at -O1); the automata
 #   they check run here in the other LPE tests and in the lpe fuzz target.

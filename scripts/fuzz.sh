@@ -53,7 +53,9 @@ one() {
   local execs cov found
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$build/fuzz-$t.log" | tail -1)
   cov=$(grep -o 'cov: [0-9]*' "$build/fuzz-$t.log" | tail -1 | cut -d' ' -f2)
-  found=$(find "$crashes" -type f -newer "$build/fuzz-$t.start" | wc -l)  # this run's
+  # This run's crashes, leaks, timeouts and out-of-memory inputs; not libFuzzer's slow-unit-*
+  # files (over 10 s but within the timeout: slow, not stuck).
+  found=$(find "$crashes" -type f -newer "$build/fuzz-$t.start" ! -name 'slow-unit-*' | wc -l)
   local took=$(( $(date +%s) - $(stat -c %Y "$build/fuzz-$t.start") ))
   printf 'fuzz %-11s %5ss  executions %10s  coverage %6s  crashes %s%s\n' "$t" "$took" \
     "${execs:-?}" "${cov:-?}" "$found" "$([ "$found" = 0 ] || echo " ($crashes; log $build/fuzz-$t.log)")"

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "candela/lpe/lpe.h"
@@ -201,19 +202,30 @@ TEST(LpeAutomaton, ExponentialBlowUpIsAnInputError) {
 
 // What fuzz/fuzz_lpe found (fuzz/regressions/lpe/): an expression whose eye-to-light automaton
 // has 23 095 states took 38 s to compile in the fuzz build (a libFuzzer timeout) and 0.67 s in
-// Release, most of it in std::map's lexicographic comparisons of state sets; the subset
-// construction now hashes them. The minimal DFA of a language is unique (Myhill-Nerode), so
-// any correct construction gives the state counts that the std::map version gave: 23 095 and
-// 883.
-TEST(LpeAutomaton, FuzzBlowUpCompilesToTheSameMinimalAutomata) {
-  std::ifstream in(std::string(CANDELA_SOURCE_DIR) +
-                   "/fuzz/regressions/lpe/blowup_23095_states.lpe");
-  std::stringstream text;
-  text << in.rdbuf();
-  ASSERT_FALSE(text.str().empty());
-  const Expression e = Expression::parse(text.str());
-  EXPECT_EQ(Automaton(e, Direction::kEyeToLight).state_count(), 23095);
-  EXPECT_EQ(Automaton(e, Direction::kLightToEye).state_count(), 883);
+// Release. Its subset construction now stops at kMaxStates (16 384) with the clear error; the
+// light-to-eye automaton of the same expression is small, and the minimal DFA of a language is
+// unique (Myhill-Nerode), so its 883 states (as the std::map construction before the hashing
+// gave) are the check that the construction is still right.
+TEST(LpeAutomaton, FuzzBlowUpIsRefusedAndItsReverseStillCompiles) {
+  // (file, minimal states of the light-to-eye automaton; eye to light: 23 095 and 35 888)
+  const std::pair<const char*, int> cases[] = {{"blowup_23095_states.lpe", 883},
+                                               {"blowup_35888_states.lpe", 35}};
+  for (const auto& [file, light_to_eye_states] : cases) {
+    std::ifstream in(std::string(CANDELA_SOURCE_DIR) + "/fuzz/regressions/lpe/" + file);
+    std::stringstream text;
+    text << in.rdbuf();
+    ASSERT_FALSE(text.str().empty()) << file;
+    const Expression e = Expression::parse(text.str());
+    try {
+      const Automaton eye(e, Direction::kEyeToLight);
+      ADD_FAILURE() << file << " compiled to " << eye.state_count() << " states";
+    } catch (const InputError& error) {
+      EXPECT_STREQ(error.what(),
+                   "light path expressions: the automaton would have more than 16384 states; "
+                   "write simpler expressions");
+    }
+    EXPECT_EQ(Automaton(e, Direction::kLightToEye).state_count(), light_to_eye_states) << file;
+  }
 }
 
 }  // namespace

@@ -123,7 +123,10 @@ class Automaton {
   using State = int32_t;
   static constexpr State kDead = -1;
   static constexpr int kMaxExpressions = 64;
-  static constexpr int kMaxStates = 1 << 16;  // more throws InputError (the expressions blow up)
+  // More throws InputError (the expressions blow up). Expressions written for renders have tens
+  // of states; fuzz/fuzz_lpe found 90-character ones with 23 000 and 36 000 (0.5 to 0.9 s to
+  // compile in Release, 30 s under the sanitizers).
+  static constexpr int kMaxStates = 1 << 14;
 
   Automaton() : Automaton(std::span<const Expression>{}, Direction::kEyeToLight) {}
   // Throws InputError for more than kMaxExpressions expressions or more than kMaxStates states.

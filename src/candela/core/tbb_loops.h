@@ -34,7 +34,7 @@ namespace candela {
 
 #ifdef CANDELA_TSAN
 namespace detail {
-// task(k) for k in [0, count) on std::threads (core/parallel.cpp).
+// task(k) for k in [0, count) on std::threads (core/tsan_loops.cpp).
 void tsan_fork_join(size_t count, const std::function<void(size_t)>& task);
 }  // namespace detail
 #endif

@@ -20,6 +20,20 @@ option(CANDELA_BUILD_BENCH "Build the benchmarks" ON)
 option(CANDELA_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize.sh tsan)" OFF)
 option(CANDELA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
 
+# The linker: lld where the compiler takes it (Debian's lld, installed by scripts/setup.sh), else
+# the default. A build links about 50 executables (the tests, the fuzz targets, the CLI): lld
+# links a test executable in 0.3 s instead of ld.bfd's 1.5 s (g++, Release) and 0.9 s instead of
+# 2.9 s (clang, ASan + UBSan), which CI (two builds on 2 cores) feels (docs/PERFORMANCE.md,
+# "Build and CI time").
+option(CANDELA_LLD "Link with lld when the compiler accepts -fuse-ld=lld" ON)
+if(CANDELA_LLD)
+  include(CheckLinkerFlag)
+  check_linker_flag(CXX "-fuse-ld=lld" CANDELA_HAVE_LLD)
+  if(CANDELA_HAVE_LLD)
+    add_link_options(-fuse-ld=lld)
+  endif()
+endif()
+
 add_compile_options(-Wall -Wextra -Wpedantic)
 if(CANDELA_WERROR)
   add_compile_options(-Werror)

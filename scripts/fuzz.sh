@@ -6,6 +6,9 @@
 #   FUZZ_BUILD_DIR  build folder (default build-fuzz)
 #   FUZZ_JOBS       targets run at a time with `all` (default 2)
 #   FUZZ_NO_BUILD=1 run what is built
+#   FUZZ_TIMEOUT    seconds one input may take before it counts as a hang (default 30, below);
+#                   libFuzzer's clock is the wall clock, so a run that shares the cores with
+#                   other work (the long run beside builds) needs more
 #   FUZZ_RUNS       stop each target after this many executions (libFuzzer's -runs; SECONDS
 #                   still bounds the time): `FUZZ_RUNS=1000000 scripts/fuzz.sh all 86400` is the
 #                   long run of docs/RELIABILITY.md
@@ -31,7 +34,7 @@ else
 fi
 
 if [ "${FUZZ_NO_BUILD:-0}" != 1 ]; then
-  scripts/apt_install.sh clang libclang-rt-14-dev  # clang 14, its sanitizer and libFuzzer runtimes
+  scripts/apt_install.sh clang libclang-rt-14-dev lld  # clang 14, its sanitizer and libFuzzer runtimes
   launcher=()
   command -v ccache > /dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
@@ -47,7 +50,7 @@ one() {
   local t=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   mkdir -p "$corpus" "$crashes"
   touch "$build/fuzz-$t.start"
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout=30 -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout="${FUZZ_TIMEOUT:-30}" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" \
     > "$build/fuzz-$t.log" 2>&1 || true
   local execs cov found
@@ -61,6 +64,6 @@ one() {
     "${execs:-?}" "${cov:-?}" "$found" "$([ "$found" = 0 ] || echo " ($crashes; log $build/fuzz-$t.log)")"
 }
 export -f one
-export build seconds FUZZ_RUNS
+export build seconds FUZZ_RUNS FUZZ_TIMEOUT
 printf '%s\n' $run | xargs -P "${FUZZ_JOBS:-2}" -I{} bash -c 'one {}' | tee "$build/fuzz-summary.txt"
 ! grep -q 'crashes [1-9]' "$build/fuzz-summary.txt"

@@ -20,7 +20,7 @@ command -v ccache > /dev/null && [ -n "${CCACHE_DIR:-}" ] && launcher=(-DCMAKE_C
 
 if [ "$mode" = tsan ]; then
   # clang 14 and its sanitizer runtimes (Debian 12), installed if missing.
-  scripts/apt_install.sh clang libclang-rt-14-dev
+  scripts/apt_install.sh clang libclang-rt-14-dev lld
   # The tests that render in parallel, each executable with the gtest filter of its parallel
   # tests ("*" = all; the long statistical agreements are left out: minutes under TSan, and the
   # same parallel code runs in the small tests): tiles and progressive passes, time budgets and
@@ -64,33 +64,18 @@ fi
 
 # clang 14 and its sanitizer and libFuzzer runtimes (Debian 12), installed if missing (CI runs
 # in a fresh clone as root after scripts/setup.sh).
-scripts/apt_install.sh clang libclang-rt-14-dev
+scripts/apt_install.sh clang libclang-rt-14-dev lld
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" -DCANDELA_SANITIZE=ON -DCANDELA_FUZZ=ON \
   -DCANDELA_WERROR=ON -DCANDELA_BUILD_BENCH=OFF "${launcher[@]}"
 cmake --build build-asan --target candela_unit_tests candela_fuzz_targets
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-# Left out here (they run in scripts/test.sh, the Release ctest): tests that check statistics or
-# agreement between methods rather than memory, whose code paths the small tests of each
-# integrator cover here, and which take tens of seconds each under ASan (clang 14, this build,
-# 2 cores, 2026-12-18):
-# - the renders of whole imported Cornell boxes against references and against each other
-#   (Interchange.*, Import*Cornell.*, ImportMitsubaRender.BitterliCornell*) and the renders at
-#   default settings (*Defaults.*: millions of photons, 64 passes);
-# - the agreement of photon, sppm, radiosity and subsurface methods with path or with each other
-#   (*Agreement.*, *AgreesWithPath*, *AgainstPath.*, PhotonCaustic 105 s, RadiosityCornellBox 57 s,
-#   PhotonCornellBox 45 s, PhotonLpe.CausticPaths 42 s, PhotonMediaAgreement 31 s,
-#   SubsurfaceAgreement 50 s in all, RadiosityHierarchical.AgreesWithTheFullMatrix 51 s), the
-#   Cornell box against its reference (PathCornellBox 19 s) and Compare's 5 % detection (21 s);
-# - RadiositySolvers.CubeWithOneEmittingFaceGivesTheTabulatedRadiosities (83 s: area-to-area form
-#   factors of 6 patches by a 16 x 16 Gauss rule, hemicubes at 256 on 8 x 8 points and ray casting,
-#   each solved; the form-factor methods' and the solvers' other tests run here);
-# - LpeRandom's comparisons with std::regex: its backtracking matcher (header code in the test)
-#   takes over 400 s each under clang's ASan (30 s under g++'s, 163 s even at -O1); the automata
-#   they check run here in the other LPE tests and in the lpe fuzz target.
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit --timeout 400 \
-  -E '^(Interchange\.|Import[A-Za-z]*Cornell\.|ImportMitsubaRender\.BitterliCornell|[A-Za-z]*Defaults\.|[A-Za-z]*Agreement\.|[A-Za-z]*\.[A-Za-z]*AgreesWithPath|[A-Za-z]*AgainstPath\.|PhotonCaustic\.CausticRegionAgreesWithPath|RadiosityCornellBox\.AgreesWithPath|PhotonCornellBox\.PhotonAndSppmAgreeWithPath|PhotonLpe\.CausticPathsAgreeWithPath|RadiosityHierarchical\.AgreesWithTheFullMatrix|PathCornellBox\.ImageMeanMatchesTheReference|Compare\.AFivePercentAlbedoChangeIsFlagged|RadiositySolvers\.CubeWithOneEmittingFace|LpeRandom\.(AutomatonAgreesWithStdRegex|EveryBitOfAMultiExpressionAutomatonAgreesWithItsRegex))'
+# Left out here: the tests of scripts/sanitize_skip.txt (statistics and agreements, seconds to
+# minutes each under ASan; they run in scripts/test.sh, the Release ctest), one regular
+# expression per line.
+skip=$(grep -v -e '^#' -e '^$' scripts/sanitize_skip.txt | paste -sd'|')
+ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -L unit --timeout 400 -E "^($skip)"
 # Every libFuzzer target for FUZZ_SECONDS, two at a time, from the committed seed corpora
 # (scripts/fuzz.sh; a crash, a timeout or an out-of-memory input fails CI).
 FUZZ_BUILD_DIR=build-asan FUZZ_NO_BUILD=1 FUZZ_JOBS=2 scripts/fuzz.sh all "${FUZZ_SECONDS:-60}"

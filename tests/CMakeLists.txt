@@ -15,15 +15,41 @@ endif()
 # builds just them (scripts/sanitize.sh, which runs `ctest -L unit`).
 add_custom_target(candela_unit_tests)
 
+# The flags every test executable compiles with (and the precompiled header's target, which must
+# have the same ones for REUSE_FROM).
+function(candela_test_flags target)
+  target_link_libraries(${target} PRIVATE candela GTest::gtest GTest::gtest_main)
+  target_compile_options(${target} PRIVATE ${CANDELA_TEST_OPT})
+  target_compile_definitions(${target} PRIVATE
+    CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+endfunction()
+
+# One precompiled header (test_pch.h), built once and used by every executable of
+# candela_add_test. -DCANDELA_TEST_PCH=OFF compiles each test file from its own includes.
+option(CANDELA_TEST_PCH "Compile the tests with one precompiled header" ON)
+if(CANDELA_TEST_PCH)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Through a precompiled header g++ 12 reports its -Warray-bounds and -Wstringop-overflow
+    # false positives inside libstdc++'s std::string operator+ (a memcpy "out of the bounds
+    # [0, 32]" of the small-string buffer), which it hides as a system header's without one.
+    # Three test files hit them; the tests leave those two warnings out under g++ (the library
+    # keeps them).
+    list(APPEND CANDELA_TEST_OPT -Wno-array-bounds -Wno-stringop-overflow)
+  endif()
+  add_library(candela_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.cpp)
+  candela_test_flags(candela_test_pch)
+  target_precompile_headers(candela_test_pch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.h)
+endif()
+
 # candela_add_test(NAME SOURCES...): one gtest executable per area, registered with ctest.
 function(candela_add_test name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE candela GTest::gtest GTest::gtest_main)
-  target_compile_options(${name} PRIVATE ${CANDELA_TEST_OPT})
+  candela_test_flags(${name})
+  if(CANDELA_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM candela_test_pch)
+  endif()
   add_dependencies(candela_unit_tests ${name})
-  target_compile_definitions(${name} PRIVATE
-    CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
   gtest_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS unit)
 endfunction()

@@ -1,5 +1,6 @@
 // Corrupted texture files (issue 17): a NaN/inf texel, a truncated file of every format, and
 // magnitudes that would overflow a float film, each a one-line error naming the file pointer.
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -112,9 +113,42 @@ TEST(TextureCorruption, FuzzRegressionsAreCleanErrors) {
                        "corrupt EXR header: attribute 'channel' declares 1677918208 bytes, 209 "
                        "remain (231 bytes in the file)"));
   // An empty IDAT chunk: stb_image's memcpy(NULL, src, 0) stopped UBSan (nonnull-attribute) in
-  // the fuzz build before stb refused the file's mutated chunk.
+  // the fuzz build before stb refused the file's mutated chunk. The chunk walk now refuses that
+  // chunk first (its length is beyond the file); EmptyIdatChunkDecodes keeps stb's path.
   const std::string png = (dir / "png_empty_idat.png").string();
-  EXPECT_TRUE(contains(error_of_call([&] { read_image(png); }), "unknown PNG chunk type"));
+  EXPECT_TRUE(contains(error_of_call([&] { read_image(png); }),
+                       "corrupt PNG: chunk '\\xc2\\x0c\\xff\\x1b' declares 3485515776 bytes"));
+  // A 134-byte PNG whose second IDAT chunk declares 1 996 488 723 bytes: stb grew its buffer to
+  // 2 GB for it before reading (an out-of-memory in the long fuzz run); chunks are now checked
+  // against the file's length first.
+  const std::string big = (dir / "png_chunk_beyond_the_file.png").string();
+  EXPECT_TRUE(contains(error_of_call([&] { read_image(big); }),
+                       "corrupt PNG: chunk 'IDAT' declares 1996488723 bytes, 62 remain (134 "
+                       "bytes in the file)"));
+}
+
+// A valid PNG with an empty IDAT chunk before its data (the specification allows zero-length
+// chunks): stb copies 0 bytes to its still-null buffer, memcpy(NULL, src, 0), which the
+// sanitizer build must let through (src/candela/CMakeLists.txt); the pixels decode unchanged.
+TEST(TextureCorruption, EmptyIdatChunkDecodes) {
+  TempDir dir;
+  const std::filesystem::path name = dir.path() / "t.png";
+  write_image(name.string(), test_image());
+  std::string bytes = bytes_of(name);
+  const size_t idat = bytes.find("IDAT");
+  ASSERT_NE(idat, std::string::npos);
+  // length 0, "IDAT", CRC-32 of "IDAT" (0x35af061e), inserted before the first IDAT's length.
+  bytes.insert(idat - 4, std::string("\0\0\0\0IDAT\x35\xaf\x06\x1e", 12));
+  write_bytes(name, bytes);
+  const Image image = read_image(name.string());
+  const Image expected = test_image();
+  ASSERT_EQ(image.width, 16);
+  ASSERT_EQ(image.height, 16);
+  double worst = 0;
+  for (size_t i = 0; i < image.rgb.size(); ++i)
+    worst = std::max(worst, std::abs(static_cast<double>(image.rgb[i]) - expected.rgb[i]));
+  // 8-bit sRGB codes: half a code step at the top of the curve is below 0.005 in linear.
+  EXPECT_LT(worst, 0.005);
 }
 
 // The pixels a header declares must fit in memory before a decoder allocates them (stb and

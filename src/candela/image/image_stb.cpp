@@ -2,11 +2,14 @@
 // HDR readers. The implementations are compiled here, static, so that another library that
 // bundles stb (tinygltf does) cannot clash with them at link time.
 #include <algorithm>
+#include <cctype>
 #include <climits>
 #include <cmath>
 #include <cstdint>
 #include <memory>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #define STB_IMAGE_STATIC
@@ -70,6 +73,35 @@ void require_decode_memory(std::string_view bytes, int length, double stb_bytes_
                  "the image", fmt::format("{} x {} pixels", width, height));
 }
 
+// A PNG is a signature and chunks of a 4-byte big-endian length, a 4-byte type, the data and a
+// CRC (PNG specification, 2nd edition, section 5.3). stb grows its buffer for the IDAT data to
+// what a chunk declares before reading it, so a 134-byte file whose chunk declares 1 996 488 723
+// bytes cost 2 GB (a libFuzzer find, fuzz/regressions/image). Every chunk's data must lie within
+// the file; the walk stops at IEND (stb ignores what follows it, and IEND's CRC).
+void check_png_chunks(std::string_view bytes) {
+  constexpr std::string_view kSignature("\x89PNG\r\n\x1a\n", 8);
+  if (bytes.substr(0, kSignature.size()) != kSignature) return;
+  size_t at = kSignature.size();
+  while (at + 8 <= bytes.size()) {
+    const auto byte = [&](size_t i) {
+      return static_cast<uint32_t>(static_cast<uint8_t>(bytes[i]));
+    };
+    const uint32_t length = byte(at) << 24 | byte(at + 1) << 16 | byte(at + 2) << 8 | byte(at + 3);
+    std::string type;
+    for (size_t i = at + 4; i < at + 8; ++i)
+      type += std::isalpha(static_cast<unsigned char>(bytes[i]))
+                  ? std::string(1, bytes[i])
+                  : fmt::format("\\x{:02x}", byte(i));
+    const size_t remain = bytes.size() - at - 8;
+    if (length > remain)
+      throw std::runtime_error(
+          fmt::format("corrupt PNG: chunk '{}' declares {} bytes, {} remain ({} bytes in the file)",
+                      type, length, remain, bytes.size()));
+    if (type == "IEND") return;
+    at += 12 + static_cast<size_t>(length);
+  }
+}
+
 }  // namespace
 
 std::string encode_png(const Image& image, double exposure, bool srgb) {
@@ -92,6 +124,7 @@ std::string encode_png(const Image& image, double exposure, bool srgb) {
 Image decode_sdr(std::string_view bytes) {
   const int length = checked_length(bytes);
   int width = 0, height = 0, channels_in_file = 0;
+  check_png_chunks(bytes);
   const bool sixteen = stbi_is_16_bit_from_memory(stb_bytes(bytes), length) != 0;
   require_decode_memory(bytes, length, sixteen ? 6.0 : 3.0);
   if (sixteen) {

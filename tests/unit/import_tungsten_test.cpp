@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 #include "candela/image/image_io.h"
 #include "candela/lights/environment.h"
@@ -345,7 +347,20 @@ TEST(ImportTungsten, BadFilesGiveOneLineWithThePointer) {
       << wrong_type;
   const std::string skydome = tungsten_error(tungsten_scene(R"([{"type": "skydome"}])"));
   EXPECT_NE(skydome.find("/primitives/0/type: skydome"), std::string::npos) << skydome;
-  for (const std::string& m : {unknown_primitive, unknown_bsdf, missing_mesh, wrong_type})
+  // A "type" that is not a string (libFuzzer, fuzz/regressions/tungsten): the look for an
+  // environment image before the conversion threw nlohmann's type_error, an internal error.
+  const std::string object_type = tungsten_error(tungsten_scene(R"([{"type": {"a": 1}}])"));
+  EXPECT_NE(object_type.find("bad.json: /primitives/0/type: expected a string"), std::string::npos)
+      << object_type;
+  std::ifstream found(std::string(CANDELA_SOURCE_DIR) +
+                      "/fuzz/regressions/tungsten/primitive_type_not_a_string.json");
+  const std::string found_text((std::istreambuf_iterator<char>(found)),
+                               std::istreambuf_iterator<char>());
+  const std::string fuzz_find = tungsten_error(found_text);
+  EXPECT_NE(fuzz_find.find("bad.json: /primitives/1/type: expected a string"), std::string::npos)
+      << fuzz_find;
+  for (const std::string& m :
+       {unknown_primitive, unknown_bsdf, missing_mesh, wrong_type, object_type, fuzz_find})
     EXPECT_EQ(m.find('\n'), std::string::npos) << "one line: " << m;
 }
 

@@ -253,7 +253,11 @@ Mat4 world_rotation_for_environment(const Node& primitives, Context& context) {
   std::optional<Mat4> world;
   for (size_t i = 0; i < primitives.json().size(); ++i) {
     const Node p = primitives.at(i);
-    if (!p.json().is_object() || p.json().value("type", "") != "infinite_sphere") continue;
+    // Only a look (convert_primitive reports a bad "type"): json::value would throw
+    // nlohmann's type_error on a "type" that is not a string (a libFuzzer find).
+    if (!p.json().is_object()) continue;
+    const auto type = p.json().find("type");
+    if (type == p.json().end() || !type->is_string() || *type != "infinite_sphere") continue;
     const auto e = p.optional("emission");
     if (!e || !(e->json().is_string() || e->json().is_object())) continue;
     Mat4 r(1.0);

@@ -13,11 +13,11 @@ option(CANDELA_WERROR "Treat warnings as errors" OFF)
 option(CANDELA_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(CANDELA_BUILD_TESTS "Build the tests" ON)
 option(CANDELA_BUILD_BENCH "Build the benchmarks" ON)
-# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh, build-fuzz/):
-# the library is compiled with libFuzzer's coverage instrumentation (fuzzer-no-link,
-# src/candela/CMakeLists.txt), the tests are not. CI's ASan build (scripts/sanitize.sh) is g++'s,
-# without it: under the instrumentation the unit tests ran 759 s instead of 437 s.
 option(CANDELA_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize.sh tsan)" OFF)
+# libFuzzer harnesses in fuzz/ (clang only; docs/RELIABILITY.md, scripts/fuzz.sh): the files of
+# the library that read input (fuzz/coverage_allowlist.txt) carry libFuzzer's coverage
+# instrumentation (fuzzer-no-link, src/candela/CMakeLists.txt), the tests do not. CI's ASan build
+# (scripts/sanitize.sh) is such a build: it runs the unit tests and the fuzz targets.
 option(CANDELA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
 
 # The linker: lld where the compiler takes it (Debian's lld, installed by scripts/setup.sh), else

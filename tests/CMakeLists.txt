@@ -19,7 +19,7 @@ add_custom_target(candela_unit_tests)
 # have the same ones for REUSE_FROM).
 function(candela_test_flags target)
   target_link_libraries(${target} PRIVATE candela GTest::gtest GTest::gtest_main)
-  target_compile_options(${target} PRIVATE ${CANDELA_TEST_OPT})
+  target_compile_options(${target} PRIVATE ${CANDELA_TEST_OPT} ${CANDELA_TEST_PCH_OPT})
   target_compile_definitions(${target} PRIVATE
     CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
@@ -34,8 +34,8 @@ if(CANDELA_TEST_PCH)
     # false positives inside libstdc++'s std::string operator+ (a memcpy "out of the bounds
     # [0, 32]" of the small-string buffer), which it hides as a system header's without one.
     # Three test files hit them; the tests leave those two warnings out under g++ (the library
-    # keeps them).
-    list(APPEND CANDELA_TEST_OPT -Wno-array-bounds -Wno-stringop-overflow)
+    # keeps them, and so do the test executables built without the header).
+    set(CANDELA_TEST_PCH_OPT -Wno-array-bounds -Wno-stringop-overflow)
   endif()
   add_library(candela_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/test_pch.cpp)
   candela_test_flags(candela_test_pch)

@@ -1,6 +1,8 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <csignal>
 #include <cstring>
@@ -57,6 +59,9 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
       ->check(time_budget_validator());
   cmd->add_option("--max-depth", o.max_depth, "maximum path depth")->check(CLI::Range(-1, 1 << 20));
   cmd->add_option("--seed", o.seed, "random seed");
+  cmd->add_option("--accel", o.accel,
+                  "ray-query structure: embree, bvh, kdtree, grid or brute (overrides "
+                  "render.accel; docs/ACCELERATION.md)");
   cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE, e.g. local.shadows=true");
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -96,6 +101,14 @@ void apply_resolution(Scene& scene, const std::vector<int>& resolution) {
   scene.camera.height = resolution[1];
 }
 
+std::string accel_option(const std::string& name) {
+  const std::vector<std::string>& names = accel_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw InputError(fmt::format("--accel {}: unknown acceleration structure; valid choices: {}",
+                                 name, fmt::join(names, ", ")));
+  return name;
+}
+
 int run_render(const RenderOptions& o) {
   if (o.quiet) set_log_level(LogLevel::kWarning);
   // Installed explicitly, so that a render started from a script in the background (SIGINT
@@ -114,6 +127,7 @@ int run_render(const RenderOptions& o) {
   }
   if (o.max_depth) scene.render.max_depth = *o.max_depth;
   if (o.seed) scene.render.seed = *o.seed;
+  if (o.accel) scene.render.accel = accel_option(*o.accel);
   apply_resolution(scene, o.resolution);
   for (const std::string& s : o.set) apply_setting_override(scene, s);
   if (!o.radiosity_export.empty())

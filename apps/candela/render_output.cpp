@@ -60,6 +60,7 @@ std::string resume_command(const RenderOptions& o, const std::string& output,
   if (o.time_s) add("--time", fmt::format("{}", *o.time_s));
   if (o.max_depth) add("--max-depth", std::to_string(*o.max_depth));
   if (o.seed) add("--seed", std::to_string(*o.seed));
+  if (o.accel) add("--accel", *o.accel);
   for (const std::string& s : o.set) add("--set", s);
   if (!o.resolution.empty())
     add("--resolution", fmt::format("{},{}", o.resolution[0], o.resolution[1]));

@@ -228,6 +228,9 @@ size_t add_shape(RTCDevice device, RTCScene scene, const Shape& shape, unsigned 
 }  // namespace
 
 struct Accel::Impl {
+  // render.accel other than "embree": the flat primitives and the structure over them.
+  std::unique_ptr<accel::Primitives> prims;
+  std::unique_ptr<accel::Structure> structure;
   RTCDevice device = nullptr;
   RTCScene scene = nullptr;
   std::vector<RTCScene> object_scenes;        // by Scene::objects index; null if never instanced
@@ -251,6 +254,32 @@ struct Accel::Impl {
 };
 
 Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
+  impl_->first_instance = static_cast<unsigned>(scene.shapes.size());
+  impl_->instances.reserve(scene.instances.size());
+  for (const ShapeInstance& instance : scene.instances) {
+    InstanceXf x;
+    x.t = make_transform(instance.matrix);
+    x.mirror = x.t.swaps_handedness();
+    x.sphere_scale = similarity_scale(instance.matrix).value_or(0.0);
+    const Mat3 linear(instance.matrix);
+    x.rotates = linear != Mat3(linear[0][0]);
+    x.object = &scene.objects[static_cast<size_t>(instance.object)];
+    impl_->instances.push_back(x);
+  }
+  if (scene.render.accel != "embree") {
+    impl_->prims = std::make_unique<accel::Primitives>(scene, impl_->first_instance);
+    impl_->structure = accel::build_structure(scene.render.accel, *impl_->prims);
+    triangle_count_ = impl_->prims->triangle_count();
+    bounds_ = scene_bounds(scene);
+    const accel::BuildReport& r = impl_->structure->report();
+    log_info(
+        "accel {}: {} primitives, built in {:.3f} s, {:.1f} MB; {} nodes, {} leaves, {} "
+        "references, depth {}, SAH cost {:.1f}; {}",
+        scene.render.accel, impl_->prims->size(), r.build_s,
+        static_cast<double>(r.memory_bytes + impl_->prims->memory_bytes()) / 1e6, r.nodes, r.leaves,
+        r.references, r.max_depth, r.sah_cost, r.detail);
+    return;
+  }
 #ifdef CANDELA_TSAN
   // ThreadSanitizer build (core/tbb_loops.h): Embree builds its BVHs on the calling thread.
   // Its oneTBB workers run uninstrumented code whose synchronisation TSan cannot see, so their
@@ -271,9 +300,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
 
   // Instancing (Embree 3 manual, "RTC_GEOMETRY_TYPE_INSTANCE"): one Embree scene per instanced
   // object, built once, each placement an instance geometry holding the object-to-world matrix.
-  impl_->first_instance = static_cast<unsigned>(scene.shapes.size());
   impl_->object_scenes.assign(scene.objects.size(), nullptr);
-  impl_->instances.reserve(scene.instances.size());
   for (size_t i = 0; i < scene.instances.size(); ++i) {
     const ShapeInstance& instance = scene.instances[i];
     const auto o = static_cast<size_t>(instance.object);
@@ -287,14 +314,6 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
             add_shape(impl_->device, object_scene, object.shapes[id], static_cast<unsigned>(id));
       rtcCommitScene(object_scene);
     }
-    InstanceXf x;
-    x.t = make_transform(instance.matrix);
-    x.mirror = x.t.swaps_handedness();
-    x.sphere_scale = similarity_scale(instance.matrix).value_or(0.0);
-    const Mat3 linear(instance.matrix);
-    x.rotates = linear != Mat3(linear[0][0]);
-    x.object = &scene.objects[o];
-    impl_->instances.push_back(x);
 
     float xfm[12];  // RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR: the 4 columns of the top 3 rows
     for (int c = 0; c < 4; ++c)
@@ -355,8 +374,35 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
   return hit;
 }
 
+const accel::BuildReport* Accel::structure_report() const {
+  return impl_->structure ? &impl_->structure->report() : nullptr;
+}
+
+accel::TraversalStats& Accel::thread_traversal_stats() {
+  thread_local accel::TraversalStats stats;
+  return stats;
+}
+
+std::optional<accel::PrimHit> Accel::structure_hit(const Ray& ray) const {
+  accel::PrimHit hit;
+  hit.t = ray.t_max;
+  if (!impl_->structure->intersect(accel::TraversalRay(ray), hit, &thread_traversal_stats()))
+    return std::nullopt;
+  return hit;
+}
+
+Hit Accel::make_structure_hit(const Ray& ray, const accel::PrimHit& h) const {
+  // kNoInstance is RTC_INVALID_GEOMETRY_ID: both are ~0u.
+  const accel::PrimRef& ref = impl_->prims->ref(h.index);
+  return make_hit(ray, ref.instance, ref.geom, ref.prim, h.t, h.u, h.v);
+}
+
 std::optional<Hit> Accel::intersect(const Ray& ray) const {
   if (refused(ray, impl_->untraced)) return std::nullopt;
+  if (impl_->structure) {
+    const auto h = structure_hit(ray);
+    return h ? std::optional<Hit>(make_structure_hit(ray, *h)) : std::nullopt;
+  }
   ExactContext context = impl_->context(&ray);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -370,6 +416,9 @@ std::optional<Hit> Accel::intersect(const Ray& ray) const {
 
 bool Accel::occluded(const Ray& ray) const {
   if (refused(ray, impl_->untraced)) return true;
+  if (impl_->structure)
+    return impl_->structure->occluded(accel::TraversalRay(ray), ray.t_max,
+                                      &thread_traversal_stats());
   ExactContext context = impl_->context(&ray);
   RTCRay r;
   set_ray(r, ray);
@@ -380,6 +429,10 @@ bool Accel::occluded(const Ray& ray) const {
 void Accel::intersect_coherent(std::span<const Ray> rays,
                                std::span<std::optional<Hit>> hits) const {
   CANDELA_CHECK(rays.size() == hits.size());
+  if (impl_->structure) {
+    for (size_t i = 0; i < rays.size(); ++i) hits[i] = intersect(rays[i]);
+    return;
+  }
   RTCRayHit16 rh;
   for (size_t base = 0; base < rays.size(); base += 16) {
     const int count = static_cast<int>(std::min<size_t>(16, rays.size() - base));
@@ -398,6 +451,10 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
 
 float Accel::raw_intersect(const Ray& ray) const {
   if (refused(ray, impl_->untraced)) return kFloatInf;
+  if (impl_->structure) {
+    const auto h = structure_hit(ray);
+    return h ? static_cast<float>(h->t) : kFloatInf;
+  }
   ExactContext context = impl_->context(nullptr);
   RTCRayHit rh;
   set_ray(rh.ray, ray);
@@ -408,6 +465,10 @@ float Accel::raw_intersect(const Ray& ray) const {
 }
 
 void Accel::raw_intersect16(const Ray* rays, float* t_out, int count) const {
+  if (impl_->structure) {
+    for (int i = 0; i < count; ++i) t_out[i] = raw_intersect(rays[i]);
+    return;
+  }
   RTCRayHit16 rh;
   impl_->untraced +=
       static_cast<uint64_t>(trace16(impl_->scene, rays, count, rh, impl_->context(nullptr), false));

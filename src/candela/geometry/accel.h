@@ -1,9 +1,11 @@
-// Ray queries against the scene's shapes. Embree 3 does the work; this header and accel.cpp
-// are the only files that see it (DESIGN.md section 1). Triangles are Embree triangle meshes,
-// spheres are Embree user geometry intersected exactly (intersect.cpp). Every hit is refined in
-// double precision against its primitive, so hit points are exact to double rounding.
-// Scene::instances are Embree instances of one Embree scene per object (the triangles stored
-// once); their hits are refined against the primitive placed in world space.
+// Ray queries against the scene's shapes. Embree 3 does the work by default; this header and
+// accel.cpp are the only files that see it (DESIGN.md section 1). render.accel = "bvh",
+// "kdtree", "grid" or "brute" hands the same queries to candela's own structures instead
+// (geometry/accel/, docs/ACCELERATION.md), whose hits are refined the same way. Triangles are
+// Embree triangle meshes, spheres are Embree user geometry intersected exactly (intersect.cpp).
+// Every hit is refined in double precision against its primitive, so hit points are exact to double
+// rounding. Scene::instances are Embree instances of one Embree scene per object (the triangles
+// stored once); their hits are refined against the primitive placed in world space.
 #pragma once
 
 #include <cstddef>
@@ -11,6 +13,7 @@
 #include <optional>
 #include <span>
 
+#include "candela/geometry/accel/structure.h"
 #include "candela/geometry/ray.h"
 #include "candela/scene/scene.h"
 
@@ -49,14 +52,28 @@ class Accel {
   const Scene& scene() const { return scene_; }
   const Bounds3& bounds() const { return bounds_; }
   // Triangles stored in Embree: an instanced object's once, however often it is placed
-  // (scene_triangle_count counts the triangles the scene shows).
+  // (scene_triangle_count counts the triangles the scene shows). candela's own structures
+  // store each placed triangle.
   size_t triangle_count() const { return triangle_count_; }
+
+  // The structure render.accel names ("embree" or one of accel::structure_names()) and, for
+  // candela's own, what its build reports (null for Embree).
+  const std::string& structure_name() const { return scene_.render.accel; }
+  const accel::BuildReport* structure_report() const;
+
+  // The work of the queries this thread has made on candela's own structures, summed over
+  // every Accel (Embree's queries count nothing): a per-pixel driver reads it before and after
+  // a pixel (--accel-heatmap, the traversal AOVs).
+  static accel::TraversalStats& thread_traversal_stats();
 
  private:
   struct Impl;
   // inst_id: Embree's instance id of the hit (RTC_INVALID_GEOMETRY_ID for an ordinary shape).
   Hit make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
                double t_embree, double u, double v) const;
+  // candela's own structure: the closest primitive, and its hit refined as make_hit does.
+  std::optional<accel::PrimHit> structure_hit(const Ray& ray) const;
+  Hit make_structure_hit(const Ray& ray, const accel::PrimHit& h) const;
   const Scene& scene_;
   std::unique_ptr<Impl> impl_;
   Bounds3 bounds_;

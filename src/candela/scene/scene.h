@@ -76,6 +76,9 @@ struct RenderSettings {
   std::optional<double> time_budget_s;
   std::optional<int> max_depth;
   uint64_t seed = 0;
+  // The ray-query structure (docs/SCENE_FORMAT.md section 4, docs/ACCELERATION.md): "embree",
+  // or candela's own "bvh", "kdtree", "grid", "brute" (geometry/accel/).
+  std::string accel = "embree";
   // The scalar values of every render.NAME object (also those not yet checked) and --set
   // overrides, by NAME.
   std::map<std::string, IntegratorSettings> per_integrator;

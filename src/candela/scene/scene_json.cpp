@@ -143,6 +143,8 @@ void read_render(const Node& node, RenderSettings& render) {
     render.max_depth = static_cast<int>(depth->integer(-1, std::numeric_limits<int>::max()));
   if (const auto seed = node.optional("seed"))
     render.seed = static_cast<uint64_t>(seed->integer(0));
+  if (const auto accel = node.optional("accel"))
+    render.accel = accel->choice(accel_names(), "acceleration structure");
 }
 
 std::string read_file(const std::string& path) {
@@ -159,8 +161,14 @@ std::string read_file(const std::string& path) {
 }  // namespace
 
 const std::vector<std::string>& common_render_keys() {
-  static const std::vector<std::string> keys = {"integrator", "spp", "time", "max_depth", "seed"};
+  static const std::vector<std::string> keys = {"integrator", "spp",  "time",
+                                                "max_depth",  "seed", "accel"};
   return keys;
+}
+
+const std::vector<std::string>& accel_names() {
+  static const std::vector<std::string> names = {"embree", "bvh", "kdtree", "grid", "brute"};
+  return names;
 }
 
 std::string read_scene_text(const std::string& path) {

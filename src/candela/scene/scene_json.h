@@ -30,7 +30,9 @@ Scene load_scene_from_string(const std::string& json_text, const std::string& pa
 std::string read_scene_text(const std::string& path);
 
 // The keys of "render" that are not an integrator's settings object, in the order that messages
-// list them: integrator, spp, time, max_depth, seed.
+// list them: integrator, spp, time, max_depth, seed, accel.
 const std::vector<std::string>& common_render_keys();
+// The values of render.accel (RenderSettings::accel), the default first.
+const std::vector<std::string>& accel_names();
 
 }  // namespace candela

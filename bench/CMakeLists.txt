@@ -16,3 +16,10 @@ target_link_libraries(candela_bench PRIVATE candela benchmark::benchmark benchma
 target_compile_definitions(candela_bench PRIVATE
   CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")
+
+# accel_bench: the tables of docs/ACCELERATION.md (render.accel's structures side by side).
+add_executable(accel_bench accel_bench.cpp bench_scenes.cpp)
+target_link_libraries(accel_bench PRIVATE candela)
+target_compile_definitions(accel_bench PRIVATE
+  CANDELA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CANDELA_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared")

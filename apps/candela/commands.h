@@ -28,6 +28,7 @@ struct RenderOptions {
   std::optional<int> max_depth;
   std::optional<unsigned long long> seed;
   std::optional<std::string> accel;  // --accel: overrides render.accel
+  std::string accel_heatmap;         // --accel-heatmap: the traversal heat map image
   std::vector<std::string> set;
   int threads = 0;
   double exposure = 0.0;

@@ -62,6 +62,9 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
   cmd->add_option("--accel", o.accel,
                   "ray-query structure: embree, bvh, kdtree, grid or brute (overrides "
                   "render.accel; docs/ACCELERATION.md)");
+  cmd->add_option("--accel-heatmap", o.accel_heatmap,
+                  "also write a heat map of the nodes visited and primitives tested per pixel "
+                  "(needs --accel bvh, kdtree, grid or brute)");
   cmd->add_option("--set", o.set, "integrator setting NAME.KEY=VALUE, e.g. local.shadows=true");
   cmd->add_option("--threads", o.threads, "worker threads (0 = all cores)")
       ->check(CLI::NonNegativeNumber);
@@ -179,6 +182,14 @@ int run_render(const RenderOptions& o) {
   if (!o.radiosity_export.empty())
     check_not_an_input("--radiosity-export", o.radiosity_export, scene, o);
   if (!o.ray_tree_json.empty()) check_not_an_input("--ray-tree-json", o.ray_tree_json, scene, o);
+  if (!o.accel_heatmap.empty()) {
+    if (scene.render.accel == "embree")
+      throw InputError(
+          "--accel-heatmap: Embree does not count its work; choose one of candela's own "
+          "structures with --accel bvh, kdtree, grid or brute (or render.accel)");
+    check_output_path(o.accel_heatmap);
+    check_not_an_input("--accel-heatmap", o.accel_heatmap, scene, o);
+  }
 
   ThreadLimit thread_limit(o.threads);
   RenderControl control;

@@ -10,6 +10,7 @@
 
 #include "candela/core/error.h"
 #include "candela/core/log.h"
+#include "candela/film/traversal_heatmap.h"
 #include "candela/image/image_format.h"
 #include "candela/image/image_io.h"
 #include "candela/job/registry.h"
@@ -156,6 +157,22 @@ int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::
     } catch (const InputError& e2) {
       written.clear();
       failures.push_back(fmt::format("{}; the rescue copy failed too: {}", e.what(), e2.what()));
+    }
+  }
+
+  // The traversal heat map (--accel-heatmap), display-referred.
+  if (!o.accel_heatmap.empty() && result.film->has_traversal()) {
+    const TraversalHeatmap map = traversal_heatmap(*result.film);
+    WriteOptions hw;
+    hw.srgb = false;
+    try {
+      write_image(o.accel_heatmap, map.image, hw);
+      log_info(
+          "wrote '{}': work per camera sample (nodes visited + primitives tested), black 0 "
+          "to white {:.0f} (the 99th percentile); mean {:.1f}, max {:.0f}",
+          o.accel_heatmap, map.scale, map.mean, map.max);
+    } catch (const InputError& e) {
+      failures.push_back(e.what());
     }
   }
 

@@ -117,6 +117,34 @@ case $name in
     scene
     expect_error 1 "o.tga" ".exr, .pfm, .png" -- render "$dir/s.json" -o "$dir/o.tga"
     [ ! -e "$dir/o.tga" ] || fail "wrote a file in an unknown format" ;;
+  accel_choices_and_heatmap)
+    scene
+    expect_error 1 "--accel bvhh" "embree, bvh, kdtree, grid, brute" -- render "$dir/s.json" --accel bvhh -o "$dir/o.png"
+    expect_error 1 "--accel-heatmap" "Embree does not count" -- render "$dir/s.json" --accel-heatmap "$dir/h.png" -o "$dir/o.png"
+    CANDELA_ACCEL=nope expect_error 1 "unknown acceleration structure 'nope'" "CANDELA_ACCEL" -- render "$dir/s.json" -o "$dir/o.png"
+    # candela's structures share one primitive test: bit-identical images; Embree's differs only
+    # at silhouettes (float rounding), so its image mean agrees closely.
+    for a in embree bvh kdtree grid brute; do
+      INTEGRATOR=whitted SPP=4 scene
+      "$bin" render "$dir/s.json" -q --accel $a -o "$dir/$a.pfm" || fail "render --accel $a"
+    done
+    for a in kdtree grid brute; do cmp -s "$dir/bvh.pfm" "$dir/$a.pfm" || fail "--accel $a differs from bvh"; done
+    python3 - "$dir/embree.pfm" "$dir/bvh.pfm" <<'PY' || fail "embree and bvh images differ"
+import struct, sys
+def mean(path):
+    with open(path, 'rb') as f:
+        f.readline(); w, h = map(int, f.readline().split()); scale = float(f.readline())
+        data = f.read()
+    v = struct.unpack(('<' if scale < 0 else '>') + 'f' * (3 * w * h), data)
+    return sum(v) / len(v)
+a, b = mean(sys.argv[1]), mean(sys.argv[2])
+sys.exit(0 if abs(a - b) <= 1e-3 * a else 1)
+PY
+    "$bin" render "$dir/s.json" --accel kdtree --accel-heatmap "$dir/h.png" -o "$dir/o.exr" > "$dir/log.txt" 2>&1 || fail "heat map: $(cat "$dir/log.txt")"
+    [ -s "$dir/h.png" ] || fail "no heat map"
+    grep -q "wrote '$dir/h.png': work per camera sample" "$dir/log.txt" || fail "no heat map line: $(cat "$dir/log.txt")"
+    grep -q "accel kdtree: 3 primitives" "$dir/log.txt" || fail "no structure report: $(cat "$dir/log.txt")"
+    grep -q "traversal.nodes" "$dir/o.exr" || fail "no traversal layer in the EXR" ;;
   bad_setting)
     scene
     expect_error 1 "modle" "model" -- render "$dir/s.json" --set local.modle=brdf -o "$dir/o.png"

@@ -8,7 +8,7 @@ foreach(case unknown_integrator unknown_integrator_in_file missing_scene malform
         gl_render_headless gl_too_many_lights gl_spot_exponent_beyond_opengl gl_no_context
         sigint_stops_photon_tracing sigint_stops_loading time_budget_stops_photon_tracing checkpoint_damaged_refused
         resume_hint_is_a_command image_write_failure_rescued radiosity_export_failure_keeps_image
-        output_is_not_an_input compare_bad_lists_and_outputs)
+        output_is_not_an_input compare_bad_lists_and_outputs accel_choices_and_heatmap)
   add_test(NAME cli.${case}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/cli_test.sh $<TARGET_FILE:candela_cli> ${case})
   set_tests_properties(cli.${case} PROPERTIES LABELS cli TIMEOUT 60)

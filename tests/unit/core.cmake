@@ -2,6 +2,7 @@ candela_add_test(geometry_test ${CMAKE_CURRENT_LIST_DIR}/geometry_test.cpp
                  ${CMAKE_CURRENT_LIST_DIR}/accel_structures_test.cpp
                  ${CMAKE_CURRENT_LIST_DIR}/surface_points_test.cpp)
 candela_add_test(opengl_lighting_test ${CMAKE_CURRENT_LIST_DIR}/opengl_lighting_test.cpp
+                 ${CMAKE_CURRENT_LIST_DIR}/exercises_test.cpp
                  ${CMAKE_CURRENT_LIST_DIR}/opengl_fog_test.cpp)
 candela_add_test(materials_test ${CMAKE_CURRENT_LIST_DIR}/materials_test.cpp
                  ${CMAKE_CURRENT_LIST_DIR}/dipole_test.cpp

@@ -52,6 +52,26 @@ void Film::enable_aovs() {
   aovs_ = LargeBuffer<Aov>(pixels_.size());
 }
 
+void Film::enable_traversal() {
+  if (traversal_.size() != 0) return;
+  require_memory(bytes_needed(width_, height_, layer_names_.size(), has_aovs()) +
+                     static_cast<double>(pixels_.size()) * (sizeof(Traversal) + 2 * sizeof(float)),
+                 where_,
+                 fmt::format("the pixels of a {} x {} film with traversal counts", width_, height_),
+                 "lower the resolution");
+  traversal_ = LargeBuffer<Traversal>(pixels_.size());
+}
+
+double Film::traversal_nodes(int x, int y) const {
+  const Traversal& t = traversal_[index(x, y)];
+  return t.samples ? static_cast<double>(t.nodes) / static_cast<double>(t.samples) : 0.0;
+}
+
+double Film::traversal_primitives(int x, int y) const {
+  const Traversal& t = traversal_[index(x, y)];
+  return t.samples ? static_cast<double>(t.primitives) / static_cast<double>(t.samples) : 0.0;
+}
+
 void Film::enable_layers(std::vector<std::string> names) {
   require_memory(
       bytes_needed(width_, height_, names.size(), has_aovs()), where_,
@@ -129,6 +149,14 @@ std::vector<ImageLayer> Film::aov_layers() const {
     ImageLayer& extra = layer(layer_names_[l].c_str(), {"R", "G", "B"});
     for (int y = 0; y < height_; ++y)
       for (int x = 0; x < width_; ++x) push3(extra, layer_pixel(x, y, l));
+  }
+  if (has_traversal()) {
+    ImageLayer& traversal = layer("traversal", {"nodes", "primitives"});
+    for (int y = 0; y < height_; ++y)
+      for (int x = 0; x < width_; ++x) {
+        traversal.data.push_back(static_cast<float>(traversal_nodes(x, y)));
+        traversal.data.push_back(static_cast<float>(traversal_primitives(x, y)));
+      }
   }
   return layers;
 }

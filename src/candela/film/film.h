@@ -73,6 +73,22 @@ class Film {
     }
   }
 
+  // Traversal counts of candela's own acceleration structures (render.accel other than
+  // "embree"; docs/ACCELERATION.md): per pixel, the nodes visited and the primitives tested by
+  // all the rays of each camera sample. Written as the EXR layer "traversal" (channels nodes,
+  // primitives: means per sample) and by --accel-heatmap.
+  void enable_traversal();
+  bool has_traversal() const { return traversal_.size() != 0; }
+  void add_traversal(int x, int y, uint64_t nodes, uint64_t primitives) {
+    Traversal& t = traversal_[index(x, y)];
+    t.nodes += nodes;
+    t.primitives += primitives;
+    t.samples += 1;
+  }
+  // Means per sample of pixel (x, y) (0 for a pixel without counted samples).
+  double traversal_nodes(int x, int y) const;
+  double traversal_primitives(int x, int y) const;
+
   // Extra RGB layers with the same sample counts as the beauty image (light path expression
   // layers): add_layer_sample adds to layer i of pixel (x, y); call it before or after that
   // pixel's add_sample for the same sample.
@@ -100,7 +116,7 @@ class Film {
   // The AOV layers for an EXR file: "albedo" (R,G,B), "normal" (X,Y,Z), "depth" (Z; +inf where
   // no sample hit), "samples" (Y: sample count), "variance" (R,G,B: pixel_variance), then each
   // enabled extra layer (R,G,B: its pixel means). Albedo and normal only if enable_aovs() was
-  // called.
+  // called; "traversal" (nodes, primitives) only if enable_traversal() was.
   std::vector<ImageLayer> aov_layers() const;
 
   // Exact binary state (every sum bit for bit), for checkpoints (render/checkpoint.h).
@@ -121,11 +137,17 @@ class Film {
     double depth;
     uint32_t hits;
   };
+  struct Traversal {
+    uint64_t nodes;
+    uint64_t primitives;
+    uint64_t samples;
+  };
   int width_;
   int height_;
   std::string where_;
   LargeBuffer<Pixel> pixels_;
   LargeBuffer<Aov> aovs_;
+  LargeBuffer<Traversal> traversal_;
   std::vector<std::string> layer_names_;
   LargeBuffer<Color> layers_;  // pixel-major: layers_[pixel * layer count + layer]
 };

@@ -2,6 +2,7 @@
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -267,6 +268,12 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
     impl_->instances.push_back(x);
   }
   if (scene.render.accel != "embree") {
+    const std::vector<std::string>& names = accel::structure_names();
+    if (std::find(names.begin(), names.end(), scene.render.accel) == names.end())
+      throw InputError(fmt::format(
+          "unknown acceleration structure '{}' (render.accel, --accel or CANDELA_ACCEL); valid "
+          "choices: embree, {}",
+          scene.render.accel, fmt::join(names, ", ")));
     impl_->prims = std::make_unique<accel::Primitives>(scene, impl_->first_instance);
     impl_->structure = accel::build_structure(scene.render.accel, *impl_->prims);
     triangle_count_ = impl_->prims->triangle_count();

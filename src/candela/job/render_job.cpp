@@ -40,6 +40,8 @@ RenderResult render_scene(const Scene& scene, RenderControl& control,
   }
   result.film = std::make_unique<Film>(scene.camera.width, scene.camera.height,
                                        scene.path + ": /camera/resolution");
+  // candela's own structures count their work per pixel (docs/ACCELERATION.md).
+  if (scene.render.accel != "embree") result.film->enable_traversal();
   if (!scene.render.lpe_layers.empty()) {
     std::vector<std::string> names;
     for (const auto& [name, expression] : scene.render.lpe_layers) names.push_back(name);

@@ -23,6 +23,7 @@
 #include "candela/core/parallel.h"
 #include "candela/core/rng.h"
 #include "candela/film/film.h"
+#include "candela/geometry/accel.h"
 #include "candela/lpe/render_expressions.h"
 #include "candela/render/render_loop.h"
 
@@ -150,6 +151,8 @@ PixelDriverResult render_pixels(Film& film, RenderControl& control, const PixelD
       film, control, o, [&](const Tile& tile, int pass, uint64_t* rays) {
         uint64_t bad = 0;
         std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
+        accel::TraversalStats* traversal =
+            film.has_traversal() ? &Accel::thread_traversal_stats() : nullptr;
         for (int y = tile.y0; y < tile.y1; ++y)
           for (int x = tile.x0; x < tile.x1; ++x) {
             PixelSample s(x, y, pass);
@@ -160,9 +163,14 @@ PixelDriverResult render_pixels(Film& film, RenderControl& control, const PixelD
               std::fill_n(lpe_out.begin(), expressions, Color(0.0));
               s.lpe = lpe_out.data();
             }
+            // The traversal counts of this sample's rays (all on this thread).
+            const accel::TraversalStats before = traversal ? *traversal : accel::TraversalStats{};
             const Ray ray = make_pixel_sample(o, width, spp, &s);
             const Color L = radiance(ray, s);
             if (!write_pixel_sample(film, o, x, y, L, s.lpe, s.aov)) ++bad;
+            if (traversal)
+              film.add_traversal(x, y, traversal->nodes - before.nodes,
+                                 traversal->primitives - before.primitives);
           }
         return bad;
       });
@@ -171,7 +179,9 @@ PixelDriverResult render_pixels(Film& film, RenderControl& control, const PixelD
 // The same for integrators that trace a tile's camera rays together (`local`: Embree's
 // coherent packets):
 //   void radiance_tile(std::span<const Ray> camera_rays, std::span<Color> out, uint64_t* rays)
-// gets every camera ray of one tile and pass, in row order. No AOVs or expressions.
+// gets every camera ray of one tile and pass, in row order. No AOVs or expressions. With
+// traversal counts (Film::enable_traversal) each ray is handed over alone, so that its counts
+// are its pixel's.
 template <class RadianceTile>
 PixelDriverResult render_pixel_tiles(Film& film, RenderControl& control,
                                      const PixelDriverOptions& o, RadianceTile&& radiance_tile) {
@@ -186,12 +196,23 @@ PixelDriverResult render_pixel_tiles(Film& film, RenderControl& control,
             PixelSample s(x, y, pass);
             camera_rays[n++] = make_pixel_sample(o, width, spp, &s);
           }
-        radiance_tile(std::span<const Ray>(camera_rays, n), std::span<Color>(values, n), rays);
+        accel::TraversalStats* traversal =
+            film.has_traversal() ? &Accel::thread_traversal_stats() : nullptr;
+        if (!traversal)
+          radiance_tile(std::span<const Ray>(camera_rays, n), std::span<Color>(values, n), rays);
         uint64_t bad = 0;
         int i = 0;
         for (int y = tile.y0; y < tile.y1; ++y)
-          for (int x = tile.x0; x < tile.x1; ++x, ++i)
+          for (int x = tile.x0; x < tile.x1; ++x, ++i) {
+            if (traversal) {
+              const accel::TraversalStats before = *traversal;
+              radiance_tile(std::span<const Ray>(camera_rays + i, 1),
+                            std::span<Color>(values + i, 1), rays);
+              film.add_traversal(x, y, traversal->nodes - before.nodes,
+                                 traversal->primitives - before.primitives);
+            }
             if (!write_pixel_sample(film, o, x, y, values[i], nullptr, nullptr)) ++bad;
+          }
         return bad;
       });
 }

@@ -1,5 +1,7 @@
 #include "candela/scene/scene.h"
 
+#include <cstdlib>
+
 #include "candela/core/overloaded.h"
 
 namespace candela {
@@ -22,6 +24,11 @@ const char* light_type_name(const Light& l) {
                  [](const DirectionalLight&) { return "directional"; },
                  [](const EnvironmentLight&) { return "environment"; }},
       l);
+}
+
+std::string default_accel() {
+  const char* env = std::getenv("CANDELA_ACCEL");
+  return env && *env ? env : "embree";
 }
 
 int material_of_triangle(const TriangleMeshShape& mesh, int triangle) {

@@ -69,6 +69,10 @@ struct GivenIntegratorSettings {
   std::vector<GivenSetting> settings;  // in file order
 };
 
+// render.accel's default: "embree", or the environment variable CANDELA_ACCEL when it is set
+// (to run a test suite or a script with another structure; checked when the Accel is built).
+std::string default_accel();
+
 struct RenderSettings {
   std::string integrator = "local";
   std::string integrator_pointer;  // "/render/integrator" if given in the file, else empty
@@ -77,8 +81,9 @@ struct RenderSettings {
   std::optional<int> max_depth;
   uint64_t seed = 0;
   // The ray-query structure (docs/SCENE_FORMAT.md section 4, docs/ACCELERATION.md): "embree",
-  // or candela's own "bvh", "kdtree", "grid", "brute" (geometry/accel/).
-  std::string accel = "embree";
+  // or candela's own "bvh", "kdtree", "grid", "brute" (geometry/accel/). The default is
+  // default_accel().
+  std::string accel = default_accel();
   // The scalar values of every render.NAME object (also those not yet checked) and --set
   // overrides, by NAME.
   std::map<std::string, IntegratorSettings> per_integrator;

@@ -18,6 +18,7 @@
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 #include "candela/geometry/accel.h"
+#include "candela/geometry/accel/structure.h"
 #include "candela/scene/scene_json.h"
 
 namespace candela::bench {

@@ -12,6 +12,7 @@
 #include "candela/core/rng.h"
 #include "candela/core/sampling.h"
 #include "candela/geometry/accel.h"
+#include "candela/geometry/accel/structure.h"
 #include "candela/scene/load_scene.h"
 #include "candela/scene/scene_json.h"
 
@@ -190,52 +191,52 @@ const std::vector<Reference>& references() {
 
 class AccelStructures : public ::testing::TestWithParam<std::string> {};
 
-TEST_P(AccelStructures, AgreeWithBruteForceOn100kRandomRays) {
-  const std::string name = GetParam();
-  for (const Reference& r : references()) {
-    SCOPED_TRACE(r.c.name);
-    const Scene scene = with_accel(r.c.scene, name);
-    const Accel accel(scene);
-    int hits = 0, ties = 0, hit_miss = 0, occlusion = 0;
-    for (size_t i = 0; i < r.rays.size(); ++i) {
-      const std::optional<Hit>& ref = r.answers[i].hit;
-      const auto hit = accel.intersect(r.rays[i]);
-      for (int k = 0; k < 2; ++k)
-        occlusion += accel.occluded(shadow_ray(r.rays[i], ref, k)) != r.answers[i].occluded[k];
-      if (ref.has_value() != hit.has_value()) {
-        ++hit_miss;
-        continue;
+// One test for all structures, so that brute force's answers are computed once per process.
+TEST(AccelStructures, EachAgreesWithBruteForceOn100kRandomRays) {
+  for (const std::string name : {"bvh", "kdtree", "grid", "embree"})
+    for (const Reference& r : references()) {
+      SCOPED_TRACE(name + " " + r.c.name);
+      const Scene scene = with_accel(r.c.scene, name);
+      const Accel accel(scene);
+      int hits = 0, ties = 0, hit_miss = 0, occlusion = 0;
+      for (size_t i = 0; i < r.rays.size(); ++i) {
+        const std::optional<Hit>& ref = r.answers[i].hit;
+        const auto hit = accel.intersect(r.rays[i]);
+        for (int k = 0; k < 2; ++k)
+          occlusion += accel.occluded(shadow_ray(r.rays[i], ref, k)) != r.answers[i].occluded[k];
+        if (ref.has_value() != hit.has_value()) {
+          ++hit_miss;
+          continue;
+        }
+        if (!ref) continue;
+        ++hits;
+        EXPECT_NEAR(hit->t, ref->t, 1e-6 * ref->t) << "ray " << i;
+        if (!same_primitive(*hit, *ref)) {
+          ++ties;
+          EXPECT_NEAR(glm::length(hit->p - ref->p), 0.0, 1e-6 * (1.0 + ref->t)) << "ray " << i;
+        }
       }
-      if (!ref) continue;
-      ++hits;
-      EXPECT_NEAR(hit->t, ref->t, 1e-6 * ref->t) << "ray " << i;
-      if (!same_primitive(*hit, *ref)) {
-        ++ties;
-        EXPECT_NEAR(glm::length(hit->p - ref->p), 0.0, 1e-6 * (1.0 + ref->t)) << "ray " << i;
+      EXPECT_GT(hits, 10000);
+      if (name == "embree") {
+        // Embree's own float test: only rays within its rounding of an edge or a silhouette may
+        // disagree, a few in 10^5 (measured: docs/ACCELERATION.md).
+        EXPECT_LE(hit_miss, 10);
+        EXPECT_LE(occlusion, 20);
+      } else {
+        EXPECT_EQ(hit_miss, 0);
+        EXPECT_EQ(occlusion, 0);
       }
+      // Ties (another primitive at the same t and point, checked above): coplanar faces, such as
+      // a box's base on the floor, and shared edges.
+      std::printf("%-8s %-18s hits %6d  ties %3d  hit/miss %2d  occlusion %2d\n", name.c_str(),
+                  r.c.name.c_str(), hits, ties, hit_miss, occlusion);
     }
-    EXPECT_GT(hits, 10000);
-    if (name == "embree") {
-      // Embree's own float test: only rays within its rounding of an edge or a silhouette may
-      // disagree, a few in 10^5 (measured: docs/ACCELERATION.md).
-      EXPECT_LE(hit_miss, 10);
-      EXPECT_LE(occlusion, 20);
-    } else {
-      EXPECT_EQ(hit_miss, 0);
-      EXPECT_EQ(occlusion, 0);
-    }
-    // Ties (another primitive at the same t and point, checked above): coplanar faces, such as
-    // a box's base on the floor, and shared edges.
-    std::printf("%-8s %-18s hits %6d  ties %3d  hit/miss %2d  occlusion %2d\n", name.c_str(),
-                r.c.name.c_str(), hits, ties, hit_miss, occlusion);
-  }
 }
 
 // The structures do the work they exist for: on 1500 triangles, they test a few primitives per
 // ray where brute force tests all 1500.
 TEST_P(AccelStructures, TestFewPrimitivesPerRay) {
   const std::string name = GetParam();
-  if (name == "embree") GTEST_SKIP() << "Embree does not count its work";
   const Scene scene = with_accel(dense_soup(), name);
   const Accel accel(scene);
   const std::vector<Ray> rays = random_rays(accel, 5);
@@ -250,7 +251,7 @@ TEST_P(AccelStructures, TestFewPrimitivesPerRay) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Each, AccelStructures,
-                         ::testing::Values("bvh", "kdtree", "grid", "embree"),
+                         ::testing::Values("bvh", "kdtree", "grid"),
                          [](const auto& info) { return info.param; });
 
 TEST(AccelStructures, BruteForceTestsEveryPrimitive) {

@@ -14,6 +14,7 @@
 #include "candela/core/error.h"
 #include "candela/core/log.h"
 #include "candela/core/tbb_loops.h"
+#include "candela/geometry/accel/structure.h"
 #include "candela/geometry/intersect.h"
 #include "candela/geometry/triangle_hit.h"
 #include "candela/scene/transform.h"
@@ -385,17 +386,10 @@ const accel::BuildReport* Accel::structure_report() const {
   return impl_->structure ? &impl_->structure->report() : nullptr;
 }
 
-accel::TraversalStats& Accel::thread_traversal_stats() {
-  thread_local accel::TraversalStats stats;
-  return stats;
-}
-
-std::optional<accel::PrimHit> Accel::structure_hit(const Ray& ray) const {
-  accel::PrimHit hit;
+bool Accel::structure_hit(const Ray& ray, accel::PrimHit& hit) const {
+  hit = accel::PrimHit{};
   hit.t = ray.t_max;
-  if (!impl_->structure->intersect(accel::TraversalRay(ray), hit, &thread_traversal_stats()))
-    return std::nullopt;
-  return hit;
+  return impl_->structure->intersect(accel::TraversalRay(ray), hit, &thread_traversal_stats());
 }
 
 Hit Accel::make_structure_hit(const Ray& ray, const accel::PrimHit& h) const {
@@ -407,8 +401,9 @@ Hit Accel::make_structure_hit(const Ray& ray, const accel::PrimHit& h) const {
 std::optional<Hit> Accel::intersect(const Ray& ray) const {
   if (refused(ray, impl_->untraced)) return std::nullopt;
   if (impl_->structure) {
-    const auto h = structure_hit(ray);
-    return h ? std::optional<Hit>(make_structure_hit(ray, *h)) : std::nullopt;
+    accel::PrimHit h;
+    if (!structure_hit(ray, h)) return std::nullopt;
+    return make_structure_hit(ray, h);
   }
   ExactContext context = impl_->context(&ray);
   RTCRayHit rh;
@@ -459,8 +454,8 @@ void Accel::intersect_coherent(std::span<const Ray> rays,
 float Accel::raw_intersect(const Ray& ray) const {
   if (refused(ray, impl_->untraced)) return kFloatInf;
   if (impl_->structure) {
-    const auto h = structure_hit(ray);
-    return h ? static_cast<float>(h->t) : kFloatInf;
+    accel::PrimHit h;
+    return structure_hit(ray, h) ? static_cast<float>(h.t) : kFloatInf;
   }
   ExactContext context = impl_->context(nullptr);
   RTCRayHit rh;

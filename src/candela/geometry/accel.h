@@ -13,11 +13,18 @@
 #include <optional>
 #include <span>
 
-#include "candela/geometry/accel/structure.h"
+#include "candela/geometry/accel/traversal_stats.h"
 #include "candela/geometry/ray.h"
 #include "candela/scene/scene.h"
 
 namespace candela {
+
+namespace accel {
+struct BuildReport;  // geometry/accel/structure.h
+struct PrimHit;
+class Primitives;
+class Structure;
+}  // namespace accel
 
 struct Bounds3 {
   Vec3 lo{kInfinity};
@@ -61,10 +68,9 @@ class Accel {
   const std::string& structure_name() const { return scene_.render.accel; }
   const accel::BuildReport* structure_report() const;
 
-  // The work of the queries this thread has made on candela's own structures, summed over
-  // every Accel (Embree's queries count nothing): a per-pixel driver reads it before and after
-  // a pixel (--accel-heatmap, the traversal AOVs).
-  static accel::TraversalStats& thread_traversal_stats();
+  // The work of the queries this thread has made on candela's own structures
+  // (accel::thread_traversal_stats, geometry/accel/traversal_stats.h).
+  static accel::TraversalStats& thread_traversal_stats() { return accel::thread_traversal_stats(); }
 
  private:
   struct Impl;
@@ -72,7 +78,7 @@ class Accel {
   Hit make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned prim_id,
                double t_embree, double u, double v) const;
   // candela's own structure: the closest primitive, and its hit refined as make_hit does.
-  std::optional<accel::PrimHit> structure_hit(const Ray& ray) const;
+  bool structure_hit(const Ray& ray, accel::PrimHit& hit) const;
   Hit make_structure_hit(const Ray& ray, const accel::PrimHit& h) const;
   const Scene& scene_;
   std::unique_ptr<Impl> impl_;

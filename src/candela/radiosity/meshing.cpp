@@ -249,6 +249,7 @@ struct MeshBuilder {
 PatchMesh::PatchMesh(const Scene& scene, const MeshingOptions& options) : scene_(&scene) {
   patch_scene_ = std::make_unique<Scene>();
   patch_scene_->path = scene.path;
+  patch_scene_->render.accel = scene.render.accel;  // its rays use the scene's structure
   patch_scene_->materials = scene.materials;
   patch_scene_->textures = scene.textures;
   patch_scene_->texture_images = scene.texture_images;

@@ -23,7 +23,7 @@
 #include "candela/core/parallel.h"
 #include "candela/core/rng.h"
 #include "candela/film/film.h"
-#include "candela/geometry/accel.h"
+#include "candela/geometry/accel/traversal_stats.h"
 #include "candela/lpe/render_expressions.h"
 #include "candela/render/render_loop.h"
 
@@ -152,7 +152,7 @@ PixelDriverResult render_pixels(Film& film, RenderControl& control, const PixelD
         uint64_t bad = 0;
         std::array<Color, lpe::Automaton::kMaxExpressions> lpe_out;
         accel::TraversalStats* traversal =
-            film.has_traversal() ? &Accel::thread_traversal_stats() : nullptr;
+            film.has_traversal() ? &accel::thread_traversal_stats() : nullptr;
         for (int y = tile.y0; y < tile.y1; ++y)
           for (int x = tile.x0; x < tile.x1; ++x) {
             PixelSample s(x, y, pass);
@@ -197,7 +197,7 @@ PixelDriverResult render_pixel_tiles(Film& film, RenderControl& control,
             camera_rays[n++] = make_pixel_sample(o, width, spp, &s);
           }
         accel::TraversalStats* traversal =
-            film.has_traversal() ? &Accel::thread_traversal_stats() : nullptr;
+            film.has_traversal() ? &accel::thread_traversal_stats() : nullptr;
         if (!traversal)
           radiance_tile(std::span<const Ray>(camera_rays, n), std::span<Color>(values, n), rays);
         uint64_t bad = 0;

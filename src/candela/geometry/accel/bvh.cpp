@@ -43,6 +43,10 @@ class Bvh final : public Structure {
   const Primitives& prims_;
   std::vector<Node> nodes_;
   std::vector<uint32_t> order_;  // primitive indices, leaf by leaf
+  // The triangles in the same order (entries of spheres unused), so that a leaf's triangles are
+  // tested from consecutive memory, not through order_.
+  std::vector<TriangleF> leaf_triangles_;
+  uint32_t triangle_count_ = 0;  // flat primitives below this are triangles (primitives.h)
   std::vector<Vec3f> centroids_;
 };
 
@@ -56,6 +60,10 @@ Bvh::Bvh(const Primitives& prims) : prims_(prims) {
   if (n > 0) build(0, n, 0);
   centroids_ = {};
   nodes_.shrink_to_fit();
+  triangle_count_ = static_cast<uint32_t>(prims.triangle_count());
+  leaf_triangles_.resize(n);
+  for (uint32_t i = 0; i < n; ++i)
+    if (const TriangleF* tri = prims.triangle(order_[i])) leaf_triangles_[i] = *tri;
 
   // The report: SAH cost and shape of the tree (structure.h).
   const double root_area = nodes_.empty() ? 0.0 : nodes_[0].box.area();
@@ -74,7 +82,8 @@ Bvh::Bvh(const Primitives& prims) : prims_(prims) {
     report_.max_depth = std::max(report_.max_depth, depth[i]);
   }
   report_.nodes = nodes_.size();
-  report_.memory_bytes = nodes_.capacity() * sizeof(Node) + order_.capacity() * sizeof(uint32_t);
+  report_.memory_bytes = nodes_.capacity() * sizeof(Node) + order_.capacity() * sizeof(uint32_t) +
+                         leaf_triangles_.capacity() * sizeof(TriangleF);
   report_.detail = "binned SAH, 16 bins on each axis, leaves of up to 8";
 }
 
@@ -200,7 +209,16 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
       if (node.count) {
         for (uint32_t i = node.offset; i < node.offset + node.count; ++i) {
           ++tested;
-          if (prims_.intersect(order_[i], ray, hit)) {
+          const uint32_t p = order_[i];
+          bool h;
+          if (p < triangle_count_) {
+            float t, u, v;
+            h = intersect_triangle_f(leaf_triangles_[i], ray.o, ray.d, ray.t_min, hit.t, t, u, v);
+            if (h) hit = PrimHit{p, static_cast<double>(t), u, v};
+          } else {
+            h = prims_.intersect(p, ray, hit);
+          }
+          if (h) {
             found = true;
             if constexpr (kAny) return finish(true);
           }

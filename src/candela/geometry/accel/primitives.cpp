@@ -121,7 +121,7 @@ void Primitives::add_shape(const Shape& shape, PrimRef ref, const Transform* t, 
 
 size_t Primitives::memory_bytes() const {
   return refs_.capacity() * sizeof(PrimRef) + bounds_.capacity() * sizeof(BoxF) +
-         triangles_.capacity() * sizeof(Triangle) + spheres_.capacity() * sizeof(Sphere);
+         triangles_.capacity() * sizeof(TriangleF) + spheres_.capacity() * sizeof(Sphere);
 }
 
 bool Primitives::intersect(uint32_t i, const TraversalRay& ray, PrimHit& best) const {
@@ -134,20 +134,8 @@ bool Primitives::intersect(uint32_t i, const TraversalRay& ray, PrimHit& best) c
     best = PrimHit{i, *t, 0.0f, 0.0f};
     return true;
   }
-  // Moller & Trumbore 1997, "Fast, Minimum Storage Ray/Triangle Intersection", both sides.
-  const Triangle& tri = triangles_[i];
-  const Vec3f p = glm::cross(ray.d, tri.e2);
-  const float det = glm::dot(tri.e1, p);
-  if (det == 0.0f) return false;
-  const float inv = 1.0f / det;
-  const Vec3f s = ray.o - tri.v0;
-  const float u = glm::dot(s, p) * inv;
-  if (!(u >= 0.0f && u <= 1.0f)) return false;
-  const Vec3f q = glm::cross(s, tri.e1);
-  const float v = glm::dot(ray.d, q) * inv;
-  if (!(v >= 0.0f && u + v <= 1.0f)) return false;
-  const float t = glm::dot(tri.e2, q) * inv;
-  if (!(t > ray.t_min) || !(static_cast<double>(t) < best.t)) return false;
+  float t, u, v;
+  if (!intersect_triangle_f(triangles_[i], ray.o, ray.d, ray.t_min, best.t, t, u, v)) return false;
   best = PrimHit{i, static_cast<double>(t), u, v};
   return true;
 }

@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "candela/geometry/accel/triangle_test.h"
 #include "candela/geometry/ray.h"
 #include "candela/scene/scene.h"
 #include "candela/scene/transform.h"
@@ -88,15 +89,17 @@ class Primitives {
   const BoxF& scene_bounds() const { return scene_bounds_; }
   size_t memory_bytes() const;
 
+  // Flat primitive i as a triangle, or null for a sphere.
+  const TriangleF* triangle(uint32_t i) const {
+    return i < triangles_.size() ? &triangles_[i] : nullptr;
+  }
+
   // Intersects primitive i with the ray in (t_min, best.t); on a closer hit updates best (index,
   // t, u, v) and returns true. Triangles: Moller & Trumbore 1997 in float, both sides, as
   // Embree's float test; spheres: intersect_sphere in double on the exact ray.
   bool intersect(uint32_t i, const TraversalRay& ray, PrimHit& best) const;
 
  private:
-  struct Triangle {
-    Vec3f v0, e1, e2;
-  };
   struct Sphere {
     Vec3 center;
     double radius;
@@ -107,7 +110,7 @@ class Primitives {
   // spheres_[i - triangles_.size()].
   std::vector<PrimRef> refs_;
   std::vector<BoxF> bounds_;
-  std::vector<Triangle> triangles_;
+  std::vector<TriangleF> triangles_;
   std::vector<Sphere> spheres_;
   BoxF scene_bounds_;
 };

@@ -5,6 +5,11 @@
 
 namespace candela::accel {
 
+TraversalStats& thread_traversal_stats() {
+  thread_local TraversalStats stats;
+  return stats;
+}
+
 const std::vector<std::string>& structure_names() {
   static const std::vector<std::string> names = {"bvh", "kdtree", "grid", "brute"};
   return names;

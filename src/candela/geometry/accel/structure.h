@@ -10,14 +10,9 @@
 #include <vector>
 
 #include "candela/geometry/accel/primitives.h"
+#include "candela/geometry/accel/traversal_stats.h"
 
 namespace candela::accel {
-
-// The work of one or more queries.
-struct TraversalStats {
-  uint64_t nodes = 0;       // interior and leaf nodes (kd-tree, BVH) or grid cells visited
-  uint64_t primitives = 0;  // primitive intersection tests
-};
 
 // What a structure reports once built, for the log and docs/ACCELERATION.md.
 struct BuildReport {

@@ -20,6 +20,14 @@ if [ -x "$conformance" ] || [ -f "$conformance" ]; then
   for integrator in $(build/candela integrators --names); do
     bash "$conformance" build/candela "$integrator" next
   done
+  # Every key with candela's own acceleration structures too (render.accel through
+  # CANDELA_ACCEL; docs/ACCELERATION.md).
+  for accel in bvh kdtree grid; do
+    for integrator in $(build/candela integrators --names); do
+      echo "accel $accel:"
+      CANDELA_ACCEL=$accel bash "$conformance" build/candela "$integrator"
+    done
+  done
 else
   echo "test: $conformance not found; conformance scenes skipped"
 fi

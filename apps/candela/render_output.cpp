@@ -160,7 +160,21 @@ int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::
     }
   }
 
-  // The traversal heat map (--accel-heatmap), display-referred.
+  // The traversal counts of candela's own structures, and their heat map (--accel-heatmap,
+  // display-referred).
+  if (result.film->has_traversal()) {
+    double nodes = 0.0, primitives = 0.0;
+    for (int y = 0; y < result.film->height(); ++y)
+      for (int x = 0; x < result.film->width(); ++x) {
+        nodes += result.film->traversal_nodes(x, y);
+        primitives += result.film->traversal_primitives(x, y);
+      }
+    const double n = static_cast<double>(pixels);
+    log_info(
+        "accel {}: {:.1f} nodes visited and {:.1f} primitives tested per camera sample (all "
+        "its rays; per pixel in the EXR layer 'traversal')",
+        scene.render.accel, nodes / n, primitives / n);
+  }
   if (!o.accel_heatmap.empty() && result.film->has_traversal()) {
     const TraversalHeatmap map = traversal_heatmap(*result.film);
     WriteOptions hw;

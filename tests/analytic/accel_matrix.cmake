@@ -8,7 +8,8 @@ set(candela_accel_matrix
   "local_render_test:LocalRender.*"
   "whitted_test:WhittedClosedForms.*:WhittedAgreement.*:WhittedRayTree.*"
   "path_test:PathFurnace.*:PathClosedSphere.*:PathPointLightInSphere.*:PathParallelPlates.*:PathAgreement.*"
-  "photon_test:PhotonDirectVisualisation.*"
+  "photon_test:PhotonDirectVisualisation.*:SppmConvergence.*"
+  "sppm_accuracy_test:SppmStandardError.CoversTheErrorInALitSphere:SppmMediaVacuum.*:SppmMediaVisibility.*"
   "radiosity_test:RadiosityDisplay.*:RadiosityLights.PointSpotAndDirectionalLightsAgreeWithPath"
   "instancing_test:Instancing.RendersAsTheCopies*:Instancing.HitsEqualTheFlattenedScene")
 foreach(accel bvh kdtree grid)

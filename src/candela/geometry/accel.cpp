@@ -2,7 +2,6 @@
 
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
-#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <atomic>
@@ -15,6 +14,7 @@
 #include "candela/core/log.h"
 #include "candela/core/tbb_loops.h"
 #include "candela/geometry/accel/structure.h"
+#include "candela/geometry/instance_transforms.h"
 #include "candela/geometry/intersect.h"
 #include "candela/geometry/triangle_hit.h"
 #include "candela/scene/transform.h"
@@ -29,16 +29,6 @@ void embree_error(void*, RTCError code, const char* message) {
   log_message(LogLevel::kError,
               fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : ""));
 }
-
-// One Scene::instances entry as the hit refinement needs it, precomputed: the transform in double
-// (with its normal matrix), whether it mirrors, and for spheres its similarity scale.
-struct InstanceXf {
-  Transform t;
-  bool mirror = false;        // det < 0: transform_mesh reverses the winding (transform.h)
-  bool rotates = false;       // the linear part is not s I: a sphere's uv turns with it
-  double sphere_scale = 0.0;  // similarity_scale (checked for objects holding spheres)
-  const SceneObject* object = nullptr;
-};
 
 // The intersect context handed to Embree, extended with the double-precision rays being traced
 // so that the sphere callback intersects the exact ray, not its float rounding (the Embree 3
@@ -257,35 +247,12 @@ struct Accel::Impl {
 
 Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()) {
   impl_->first_instance = static_cast<unsigned>(scene.shapes.size());
-  impl_->instances.reserve(scene.instances.size());
-  for (const ShapeInstance& instance : scene.instances) {
-    InstanceXf x;
-    x.t = make_transform(instance.matrix);
-    x.mirror = x.t.swaps_handedness();
-    x.sphere_scale = similarity_scale(instance.matrix).value_or(0.0);
-    const Mat3 linear(instance.matrix);
-    x.rotates = linear != Mat3(linear[0][0]);
-    x.object = &scene.objects[static_cast<size_t>(instance.object)];
-    impl_->instances.push_back(x);
-  }
-  if (scene.render.accel != "embree") {
-    const std::vector<std::string>& names = accel::structure_names();
-    if (std::find(names.begin(), names.end(), scene.render.accel) == names.end())
-      throw InputError(fmt::format(
-          "unknown acceleration structure '{}' (render.accel, --accel or CANDELA_ACCEL); valid "
-          "choices: embree, {}",
-          scene.render.accel, fmt::join(names, ", ")));
+  impl_->instances = instance_transforms(scene);
+  if (scene.render.accel != "embree") {  // candela's own (geometry/accel/)
     impl_->prims = std::make_unique<accel::Primitives>(scene, impl_->first_instance);
-    impl_->structure = accel::build_structure(scene.render.accel, *impl_->prims);
+    impl_->structure = accel::build_logged_structure(scene.render.accel, *impl_->prims);
     triangle_count_ = impl_->prims->triangle_count();
     bounds_ = scene_bounds(scene);
-    const accel::BuildReport& r = impl_->structure->report();
-    log_info(
-        "accel {}: {} primitives, built in {:.3f} s, {:.1f} MB; {} nodes, {} leaves, {} "
-        "references, depth {}, SAH cost {:.1f}; {}",
-        scene.render.accel, impl_->prims->size(), r.build_s,
-        static_cast<double>(r.memory_bytes + impl_->prims->memory_bytes()) / 1e6, r.nodes, r.leaves,
-        r.references, r.max_depth, r.sah_cost, r.detail);
     return;
   }
 #ifdef CANDELA_TSAN

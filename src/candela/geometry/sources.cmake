@@ -1,6 +1,7 @@
 list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/intersect.cpp
   ${CMAKE_CURRENT_LIST_DIR}/accel.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/instance_transforms.cpp
   ${CMAKE_CURRENT_LIST_DIR}/accel/primitives.cpp
   ${CMAKE_CURRENT_LIST_DIR}/accel/structure.cpp
   ${CMAKE_CURRENT_LIST_DIR}/accel/brute_force.cpp

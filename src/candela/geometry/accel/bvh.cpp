@@ -29,16 +29,14 @@ struct Node {
   uint32_t count;   // leaf: primitives (> 0); interior: 0
 };
 
-class Bvh final : public Structure {
+class Bvh final : public TraversedStructure<Bvh> {
  public:
   explicit Bvh(const Primitives& prims);
-  bool intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const override;
-  bool occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const override;
+  template <bool kAny>
+  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
  private:
   uint32_t build(uint32_t begin, uint32_t end, int depth);
-  template <bool kAny>
-  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
   const Primitives& prims_;
   std::vector<Node> nodes_;
@@ -182,15 +180,8 @@ uint32_t Bvh::build(uint32_t begin, uint32_t end, int depth) {
 template <bool kAny>
 bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
   if (nodes_.empty()) return false;
-  uint64_t visited = 0, tested = 0;
+  QueryCount count(stats);
   bool found = false;
-  const auto finish = [&](bool result) {
-    if (stats) {
-      stats->nodes += visited;
-      stats->primitives += tested;
-    }
-    return result;
-  };
   struct Entry {
     uint32_t node;
     float t;
@@ -205,10 +196,10 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
     uint32_t index = e.node;
     for (;;) {
       const Node& node = nodes_[index];
-      ++visited;
+      ++count.nodes;
       if (node.count) {
         for (uint32_t i = node.offset; i < node.offset + node.count; ++i) {
-          ++tested;
+          ++count.primitives;
           const uint32_t p = order_[i];
           bool h;
           if (p < triangle_count_) {
@@ -220,7 +211,7 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
           }
           if (h) {
             found = true;
-            if constexpr (kAny) return finish(true);
+            if constexpr (kAny) return true;
           }
         }
         break;
@@ -242,17 +233,7 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
       }
     }
   }
-  return finish(found);
-}
-
-bool Bvh::intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
-  return traverse<false>(ray, hit, stats);
-}
-
-bool Bvh::occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const {
-  PrimHit hit;
-  hit.t = t_max;
-  return traverse<true>(ray, hit, stats);
+  return found;
 }
 
 }  // namespace

@@ -70,11 +70,11 @@ BoxF clip(const BoxF& a, const BoxF& b) {
   return c;
 }
 
-class KdTree final : public Structure {
+class KdTree final : public TraversedStructure<KdTree> {
  public:
   explicit KdTree(const Primitives& prims);
-  bool intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const override;
-  bool occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const override;
+  template <bool kAny>
+  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
  private:
   struct Plane {
@@ -86,8 +86,6 @@ class KdTree final : public Structure {
   Plane find_plane(const Events (&events)[3], const BoxF& v, size_t n) const;
   void build(Events (&events)[3], const BoxF& v, size_t n, int depth);
   void make_leaf(const Events& events, size_t n);
-  template <bool kAny>
-  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
   const Primitives& prims_;
   BoxF bounds_;
@@ -263,20 +261,13 @@ bool KdTree::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* sta
   };
   Todo todo[kStackSize];
   int sp = 0;
-  uint64_t visited = 0, tested = 0;
+  QueryCount count(stats);
   bool found = false;
-  const auto finish = [&](bool result) {
-    if (stats) {
-      stats->nodes += visited;
-      stats->primitives += tested;
-    }
-    return result;
-  };
   uint32_t index = 0;
   for (;;) {
     if (hit.t < static_cast<double>(t_min)) break;
     const Node& node = nodes_[index];
-    ++visited;
+    ++count.nodes;
     if (!node.leaf()) {
       const int a = node.axis();
       const uint32_t below = index + 1, above = node.above();
@@ -301,10 +292,10 @@ bool KdTree::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* sta
     }
     const uint32_t end = node.first + node.count();
     for (uint32_t i = node.first; i < end; ++i) {
-      ++tested;
+      ++count.primitives;
       if (prims_.intersect(prims_in_leaves_[i], ray, hit)) {
         found = true;
-        if constexpr (kAny) return finish(true);
+        if constexpr (kAny) return true;
       }
     }
     if (sp == 0) break;
@@ -313,17 +304,7 @@ bool KdTree::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* sta
     t_min = todo[sp].t_min;
     t_max = todo[sp].t_max;
   }
-  return finish(found);
-}
-
-bool KdTree::intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
-  return traverse<false>(ray, hit, stats);
-}
-
-bool KdTree::occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const {
-  PrimHit hit;
-  hit.t = t_max;
-  return traverse<true>(ray, hit, stats);
+  return found;
 }
 
 }  // namespace

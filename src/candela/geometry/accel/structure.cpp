@@ -1,7 +1,14 @@
 #include "candela/geometry/accel/structure.h"
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include <algorithm>
 #include <chrono>
 #include <stdexcept>
+
+#include "candela/core/error.h"
+#include "candela/core/log.h"
 
 namespace candela::accel {
 
@@ -29,6 +36,25 @@ std::unique_ptr<Structure> build_structure(const std::string& name, const Primit
   else
     throw std::invalid_argument("unknown acceleration structure '" + name + "'");
   s->report_.build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return s;
+}
+
+std::unique_ptr<Structure> build_logged_structure(const std::string& name,
+                                                  const Primitives& prims) {
+  const std::vector<std::string>& names = structure_names();
+  if (std::find(names.begin(), names.end(), name) == names.end())
+    throw InputError(fmt::format(
+        "unknown acceleration structure '{}' (render.accel, --accel or CANDELA_ACCEL); valid "
+        "choices: embree, {}",
+        name, fmt::join(names, ", ")));
+  std::unique_ptr<Structure> s = build_structure(name, prims);
+  const BuildReport& r = s->report();
+  log_info(
+      "accel {}: {} primitives, built in {:.3f} s, {:.1f} MB; {} nodes, {} leaves, {} "
+      "references, depth {}, SAH cost {:.1f}; {}",
+      name, prims.size(), r.build_s,
+      static_cast<double>(r.memory_bytes + prims.memory_bytes()) / 1e6, r.nodes, r.leaves,
+      r.references, r.max_depth, r.sah_cost, r.detail);
   return s;
 }
 

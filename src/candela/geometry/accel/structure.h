@@ -44,12 +44,46 @@ class Structure {
   BuildReport report_;
 };
 
+// The queries of a structure whose `template <bool kAny> bool traverse(ray, hit, stats) const`
+// does both walks: the closest hit in (t_min, hit.t), or (kAny) the first hit found there.
+template <class Derived>
+class TraversedStructure : public Structure {
+ public:
+  bool intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const final {
+    return static_cast<const Derived*>(this)->template traverse<false>(ray, hit, stats);
+  }
+  bool occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const final {
+    PrimHit hit;
+    hit.t = t_max;
+    return static_cast<const Derived*>(this)->template traverse<true>(ray, hit, stats);
+  }
+};
+
+// Counts one query's work and adds it to `stats` (if any) when the query returns.
+struct QueryCount {
+  explicit QueryCount(TraversalStats* s) : stats(s) {}
+  ~QueryCount() {
+    if (stats) {
+      stats->nodes += nodes;
+      stats->primitives += primitives;
+    }
+  }
+  QueryCount(const QueryCount&) = delete;
+  QueryCount& operator=(const QueryCount&) = delete;
+  TraversalStats* stats;
+  uint64_t nodes = 0, primitives = 0;
+};
+
 // The structures render.accel names besides "embree", in docs/SCENE_FORMAT.md's order.
 const std::vector<std::string>& structure_names();
 
 // Builds the named structure ("bvh", "kdtree", "grid", "brute") over `prims`, which must
 // outlive it.
 std::unique_ptr<Structure> build_structure(const std::string& name, const Primitives& prims);
+
+// build_structure for a render: an unknown name is an InputError that lists the choices
+// (render.accel, --accel or CANDELA_ACCEL), and the build's report goes to the log.
+std::unique_ptr<Structure> build_logged_structure(const std::string& name, const Primitives& prims);
 
 std::unique_ptr<Structure> build_brute_force(const Primitives& prims);
 std::unique_ptr<Structure> build_bvh(const Primitives& prims);

@@ -23,11 +23,11 @@ constexpr int kMaxCellsPerAxis = 512;
 constexpr double kMaxCells = 16.0 * 1024 * 1024;        // 64 MB of cell offsets
 constexpr uint64_t kMaxReferences = uint64_t{1} << 28;  // 1 GB of references
 
-class UniformGrid final : public Structure {
+class UniformGrid final : public TraversedStructure<UniformGrid> {
  public:
   explicit UniformGrid(const Primitives& prims);
-  bool intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const override;
-  bool occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const override;
+  template <bool kAny>
+  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
  private:
   // The cells overlapping box b: [lo, hi] per axis.
@@ -37,8 +37,6 @@ class UniformGrid final : public Structure {
                static_cast<size_t>(n_[0]) +
            static_cast<size_t>(c[0]);
   }
-  template <bool kAny>
-  bool traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const;
 
   const Primitives& prims_;
   BoxF bounds_;
@@ -151,23 +149,16 @@ bool UniformGrid::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats
       t_delta[a] = 0.0;
     }
   }
-  uint64_t visited = 0, tested = 0;
+  QueryCount count(stats);
   bool found = false;
-  const auto finish = [&](bool result) {
-    if (stats) {
-      stats->nodes += visited;
-      stats->primitives += tested;
-    }
-    return result;
-  };
   for (;;) {
-    ++visited;
+    ++count.nodes;
     const size_t c = cell_index(cell);
     for (uint32_t i = first_[c]; i < first_[c + 1]; ++i) {
-      ++tested;
+      ++count.primitives;
       if (prims_.intersect(refs_[i], ray, hit)) {
         found = true;
-        if constexpr (kAny) return finish(true);
+        if constexpr (kAny) return true;
       }
     }
     {
@@ -180,17 +171,7 @@ bool UniformGrid::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats
       t_next[a] += t_delta[a];
     }
   }
-  return finish(found);
-}
-
-bool UniformGrid::intersect(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
-  return traverse<false>(ray, hit, stats);
-}
-
-bool UniformGrid::occluded(const TraversalRay& ray, double t_max, TraversalStats* stats) const {
-  PrimHit hit;
-  hit.t = t_max;
-  return traverse<true>(ray, hit, stats);
+  return found;
 }
 
 }  // namespace

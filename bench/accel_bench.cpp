@@ -4,6 +4,8 @@
 // distributed bounce from each camera hit) and shadow rays (from each camera hit towards a point
 // above the scene). Rates are of Accel::raw_intersect / occluded (the structure alone, no hit
 // refinement) on one thread, so they compare the structures and not the machine's core count.
+// Memory: Accel::memory_bytes (Embree's memory monitor; candela's structures with their flat
+// primitives).
 // Usage: accel_bench [SCENE...]   (cornell, knot, terrain100k, terrain1m, stadium; default all)
 #include <fmt/format.h>
 
@@ -105,9 +107,10 @@ void run(const Entry& e) {
     const double dif =
         rate(rays.diffuse, limit, [&](const Ray& r) { sink += accel.raw_intersect(r); });
     const double sha = rate(rays.shadow, limit, [&](const Ray& r) { sink += accel.occluded(r); });
-    std::string memory = "–", nodes = "–", refs = "–", sah = "–", tests = "–";
+    const std::string memory =
+        fmt::format("{:.1f}", static_cast<double>(accel.memory_bytes()) / 1e6);
+    std::string nodes = "–", refs = "–", sah = "–", tests = "–";
     if (const accel::BuildReport* rep = accel.structure_report()) {
-      memory = fmt::format("{:.1f}", static_cast<double>(rep->memory_bytes) / 1e6);
       nodes = fmt::format("{}", rep->nodes);
       refs = fmt::format("{}", rep->references);
       sah = fmt::format("{:.1f}", rep->sah_cost);

@@ -25,6 +25,13 @@ namespace {
 
 constexpr float kFloatInf = std::numeric_limits<float>::infinity();
 
+// Embree 3's memory monitor (rtcore_device.h): called with the bytes of each allocation (> 0)
+// and release (< 0); counts them, refusing nothing.
+bool embree_memory(void* user, ssize_t bytes, bool) {
+  *static_cast<std::atomic<int64_t>*>(user) += static_cast<int64_t>(bytes);
+  return true;
+}
+
 void embree_error(void*, RTCError code, const char* message) {
   log_message(LogLevel::kError,
               fmt::format("Embree error {}: {}", static_cast<int>(code), message ? message : ""));
@@ -229,6 +236,7 @@ struct Accel::Impl {
   std::vector<InstanceXf> instances;          // by Scene::instances index
   unsigned first_instance = 0;                // Embree geometry id of instance 0 (= shape count)
   mutable std::atomic<uint64_t> untraced{0};  // rays refused by traceable() (ray.h)
+  std::atomic<int64_t> embree_bytes{0};       // Embree's allocations (its memory monitor)
   ~Impl() {
     if (scene) rtcReleaseScene(scene);
     for (RTCScene s : object_scenes)
@@ -266,6 +274,7 @@ Accel::Accel(const Scene& scene) : scene_(scene), impl_(std::make_unique<Impl>()
 #endif
   if (!impl_->device) throw std::runtime_error("Embree: rtcNewDevice failed");
   rtcSetDeviceErrorFunction(impl_->device, embree_error, nullptr);
+  rtcSetDeviceMemoryMonitorFunction(impl_->device, embree_memory, &impl_->embree_bytes);
   impl_->scene = rtcNewScene(impl_->device);
   rtcSetSceneBuildQuality(impl_->scene, RTC_BUILD_QUALITY_HIGH);
 
@@ -347,6 +356,12 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
   }
   hit.front_face = glm::dot(hit.n_geo, ray.direction) < 0.0;
   return hit;
+}
+
+size_t Accel::memory_bytes() const {
+  if (impl_->structure)
+    return impl_->structure->report().memory_bytes + impl_->prims->memory_bytes();
+  return static_cast<size_t>(std::max<int64_t>(0, impl_->embree_bytes.load()));
 }
 
 const accel::BuildReport* Accel::structure_report() const {

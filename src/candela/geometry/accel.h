@@ -67,6 +67,9 @@ class Accel {
   // candela's own, what its build reports (null for Embree).
   const std::string& structure_name() const { return scene_.render.accel; }
   const accel::BuildReport* structure_report() const;
+  // The memory the structure holds: what Embree's memory monitor counted for its scenes and
+  // buffers, or candela's structure with its flat primitives (geometry/accel/).
+  size_t memory_bytes() const;
 
   // The work of the queries this thread has made on candela's own structures
   // (accel::thread_traversal_stats, geometry/accel/traversal_stats.h).

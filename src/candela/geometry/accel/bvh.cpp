@@ -188,7 +188,7 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
   };
   Entry stack[kStackSize];
   int sp = 0;
-  float t0, t1;
+  float t0 = 0.0f, t1 = 0.0f;
   if (clip_to_box(ray, nodes_[0].box, static_cast<float>(hit.t), t0, t1)) stack[sp++] = {0, t0};
   while (sp > 0) {
     const Entry e = stack[--sp];
@@ -217,7 +217,7 @@ bool Bvh::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats)
         break;
       }
       const float t_far = static_cast<float>(hit.t);
-      float l0, l1, r0, r1;
+      float l0 = 0.0f, l1 = 0.0f, r0 = 0.0f, r1 = 0.0f;
       const bool left = clip_to_box(ray, nodes_[index + 1].box, t_far, l0, l1);
       const bool right = clip_to_box(ray, nodes_[node.offset].box, t_far, r0, r1);
       if (left && right) {

@@ -252,7 +252,7 @@ void KdTree::build(Events (&events)[3], const BoxF& v, size_t n, int depth) {
 
 template <bool kAny>
 bool KdTree::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
-  float t_min, t_max;
+  float t_min = 0.0f, t_max = 0.0f;
   if (nodes_.empty() || !clip_to_box(ray, bounds_, static_cast<float>(hit.t), t_min, t_max))
     return false;
   struct Todo {

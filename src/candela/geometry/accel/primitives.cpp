@@ -13,12 +13,6 @@ Vec3f to_float(const Vec3& v) {
   return Vec3f(static_cast<float>(v.x), static_cast<float>(v.y), static_cast<float>(v.z));
 }
 
-// gamma(n) = n u / (1 - n u), u the float unit roundoff (pbrt-v4 section 6.8.1).
-constexpr float gamma(int n) {
-  constexpr float u = std::numeric_limits<float>::epsilon() * 0.5f;
-  return (static_cast<float>(n) * u) / (1.0f - static_cast<float>(n) * u);
-}
-
 // A box corner in float, finite: a coordinate beyond float's range (a sphere of radius 1e300)
 // becomes +-FLT_MAX, so that centroids and areas stay numbers.
 Vec3f box_corner(const Vec3& v) {
@@ -37,27 +31,6 @@ TraversalRay::TraversalRay(const Ray& r)
     inv_d[a] = 1.0f / d[a];
     neg[a] = inv_d[a] < 0.0f;
   }
-}
-
-bool clip_to_box(const TraversalRay& ray, const BoxF& box, float t_max, float& t0, float& t1) {
-  // Kay & Kajiya's slabs in pbrt-v4's form (Bounds3::IntersectP with precomputed reciprocal).
-  const Vec3f* b[2] = {&box.lo, &box.hi};
-  float lo = (b[ray.neg[0]]->x - ray.o.x) * ray.inv_d.x;
-  float hi = (b[1 - ray.neg[0]]->x - ray.o.x) * ray.inv_d.x;
-  const float ylo = (b[ray.neg[1]]->y - ray.o.y) * ray.inv_d.y;
-  const float yhi = (b[1 - ray.neg[1]]->y - ray.o.y) * ray.inv_d.y * (1.0f + 2.0f * gamma(3));
-  hi *= 1.0f + 2.0f * gamma(3);
-  if (lo > yhi || ylo > hi) return false;
-  if (ylo > lo) lo = ylo;
-  if (yhi < hi) hi = yhi;
-  const float zlo = (b[ray.neg[2]]->z - ray.o.z) * ray.inv_d.z;
-  const float zhi = (b[1 - ray.neg[2]]->z - ray.o.z) * ray.inv_d.z * (1.0f + 2.0f * gamma(3));
-  if (lo > zhi || zlo > hi) return false;
-  if (zlo > lo) lo = zlo;
-  if (zhi < hi) hi = zhi;
-  t0 = std::max(lo, ray.t_min);
-  t1 = std::min(hi, t_max);
-  return t0 <= t1;
 }
 
 Primitives::Primitives(const Scene& scene, uint32_t first_instance) {

@@ -8,7 +8,9 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "candela/geometry/accel/triangle_test.h"
@@ -54,10 +56,37 @@ struct TraversalRay {
   explicit TraversalRay(const Ray& r);
 };
 
+// gamma(n) = n u / (1 - n u), u the float unit roundoff (pbrt-v4 section 6.8.1).
+constexpr float float_gamma(int n) {
+  constexpr float u = std::numeric_limits<float>::epsilon() * 0.5f;
+  return (static_cast<float>(n) * u) / (1.0f - static_cast<float>(n) * u);
+}
+
 // The parametric range [t0, t1] of `ray` inside `box` clipped to [t_min, t_max]; false if empty.
 // t1 is widened by 2 gamma(3) as pbrt-v4 does (Bounds3::IntersectP), so float rounding never
 // loses a box the ray touches.
-bool clip_to_box(const TraversalRay& ray, const BoxF& box, float t_max, float& t0, float& t1);
+// Inline: the BVH calls it twice a node.
+inline bool clip_to_box(const TraversalRay& ray, const BoxF& box, float t_max, float& t0,
+                        float& t1) {
+  // Kay & Kajiya's slabs in pbrt-v4's form (Bounds3::IntersectP with precomputed reciprocal).
+  const Vec3f* b[2] = {&box.lo, &box.hi};
+  float lo = (b[ray.neg[0]]->x - ray.o.x) * ray.inv_d.x;
+  float hi = (b[1 - ray.neg[0]]->x - ray.o.x) * ray.inv_d.x;
+  const float ylo = (b[ray.neg[1]]->y - ray.o.y) * ray.inv_d.y;
+  const float yhi = (b[1 - ray.neg[1]]->y - ray.o.y) * ray.inv_d.y * (1.0f + 2.0f * float_gamma(3));
+  hi *= 1.0f + 2.0f * float_gamma(3);
+  if (lo > yhi || ylo > hi) return false;
+  if (ylo > lo) lo = ylo;
+  if (yhi < hi) hi = yhi;
+  const float zlo = (b[ray.neg[2]]->z - ray.o.z) * ray.inv_d.z;
+  const float zhi = (b[1 - ray.neg[2]]->z - ray.o.z) * ray.inv_d.z * (1.0f + 2.0f * float_gamma(3));
+  if (lo > zhi || zlo > hi) return false;
+  if (zlo > lo) lo = zlo;
+  if (zhi < hi) hi = zhi;
+  t0 = std::max(lo, ray.t_min);
+  t1 = std::min(hi, t_max);
+  return t0 <= t1;
+}
 
 // Which scene primitive a flat primitive is, in Embree's terms so that Accel::make_hit serves
 // both: `instance` is Embree's instance geometry id (first_instance + Scene::instances index)

@@ -120,7 +120,7 @@ void UniformGrid::cell_range(const BoxF& b, int (&lo)[3], int (&hi)[3]) const {
 
 template <bool kAny>
 bool UniformGrid::traverse(const TraversalRay& ray, PrimHit& hit, TraversalStats* stats) const {
-  float f0, f1;
+  float f0 = 0.0f, f1 = 0.0f;
   if (refs_.empty() || !clip_to_box(ray, bounds_, static_cast<float>(hit.t), f0, f1)) return false;
   // The DDA in double: its distances accumulate over hundreds of cells.
   const Ray& r = *ray.ray;

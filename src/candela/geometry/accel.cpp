@@ -336,24 +336,7 @@ Hit Accel::make_hit(const Ray& ray, unsigned inst_id, unsigned geom_id, unsigned
     x = &impl_->instances[static_cast<size_t>(hit.instance)];
   }
   const Shape& shape = x ? x->object->shapes[geom_id] : scene_.shapes[geom_id];
-  if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
-    // An instanced sphere is placed in world space as instanced_shape places its copy.
-    const Vec3 center = x ? x->t.point(s->center) : s->center;
-    const double radius = x ? s->radius * x->sphere_scale : s->radius;
-    const auto t =
-        intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity}, center, radius);
-    hit.t = t ? *t : t_embree;
-    const Vec3 n = glm::normalize(ray.at(hit.t) - center);
-    hit.p = center + radius * n;
-    hit.n_geo = hit.n_shading = n;
-    // Texture coordinates in object space (pbrt-v4 Sphere: (phi, theta) of the object-space
-    // point): the world normal turned back by the similarity's rotation, Q^T n = A^T n / s.
-    hit.uv = sphere_uv(x && x->rotates ? glm::normalize(glm::transpose(Mat3(x->t.matrix)) * n) : n);
-    hit.material = s->material;
-  } else {
-    refine_triangle_hit(ray, std::get<TriangleMeshShape>(shape.geometry), prim_id,
-                        x ? &x->t : nullptr, x && x->mirror, t_embree, u, v, hit);
-  }
+  refine_shape_hit(ray, shape, x, prim_id, t_embree, u, v, hit);
   hit.front_face = glm::dot(hit.n_geo, ray.direction) < 0.0;
   return hit;
 }

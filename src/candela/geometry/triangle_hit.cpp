@@ -54,4 +54,26 @@ void refine_triangle_hit(const Ray& ray, const TriangleMeshShape& mesh, unsigned
   hit.material = material_of_triangle(mesh, static_cast<int>(prim));
 }
 
+void refine_shape_hit(const Ray& ray, const Shape& shape, const InstanceXf* x, unsigned prim,
+                      double t_found, double u, double v, Hit& hit) {
+  if (const auto* s = std::get_if<SphereShape>(&shape.geometry)) {
+    // An instanced sphere is placed in world space as instanced_shape places its copy.
+    const Vec3 center = x ? x->t.point(s->center) : s->center;
+    const double radius = x ? s->radius * x->sphere_scale : s->radius;
+    const auto t =
+        intersect_sphere(Ray{ray.origin, ray.direction, ray.t_min, kInfinity}, center, radius);
+    hit.t = t ? *t : t_found;
+    const Vec3 n = glm::normalize(ray.at(hit.t) - center);
+    hit.p = center + radius * n;
+    hit.n_geo = hit.n_shading = n;
+    // Texture coordinates in object space (pbrt-v4 Sphere: (phi, theta) of the object-space
+    // point): the world normal turned back by the similarity's rotation, Q^T n = A^T n / s.
+    hit.uv = sphere_uv(x && x->rotates ? glm::normalize(glm::transpose(Mat3(x->t.matrix)) * n) : n);
+    hit.material = s->material;
+  } else {
+    refine_triangle_hit(ray, std::get<TriangleMeshShape>(shape.geometry), prim, x ? &x->t : nullptr,
+                        x && x->mirror, t_found, u, v, hit);
+  }
+}
+
 }  // namespace candela

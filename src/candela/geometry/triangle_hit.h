@@ -1,6 +1,8 @@
-// The hit record of a triangle that Embree found, refined in double precision (accel.cpp).
+// The hit record of a primitive that Embree or candela's own structures found, refined in
+// double precision (accel.cpp).
 #pragma once
 
+#include "candela/geometry/instance_transforms.h"
 #include "candela/geometry/ray.h"
 #include "candela/scene/scene.h"
 #include "candela/scene/transform.h"
@@ -15,5 +17,11 @@ namespace candela {
 void refine_triangle_hit(const Ray& ray, const TriangleMeshShape& mesh, unsigned prim,
                          const Transform* x, bool mirror, double t_embree, double u, double v,
                          Hit& hit);
+
+// The hit on primitive `prim` of `shape`, placed by instance `x` (null: an ordinary shape): a
+// sphere intersected again exactly, a triangle as refine_triangle_hit. Sets every field but
+// the ids and front_face.
+void refine_shape_hit(const Ray& ray, const Shape& shape, const InstanceXf* x, unsigned prim,
+                      double t_found, double u, double v, Hit& hit);
 
 }  // namespace candela

@@ -19,6 +19,10 @@ option(CANDELA_SANITIZE_THREAD "Build with ThreadSanitizer (scripts/sanitize.sh 
 # instrumentation (fuzzer-no-link, src/candela/CMakeLists.txt), the tests do not. CI's ASan build
 # (scripts/sanitize.sh) is such a build: it runs the unit tests and the fuzz targets.
 option(CANDELA_FUZZ "Build the libFuzzer harnesses of fuzz/ (clang)" OFF)
+# The Python module of python/ (docs/PYTHON.md): built when Debian's pybind11-dev and python3-dev
+# are found, not in the sanitizer and fuzzing builds (a Python interpreter would have to preload
+# their runtimes).
+option(CANDELA_PYTHON "Build the Python module (python/, pybind11)" ON)
 
 # The linker: lld where the compiler takes it (Debian's lld, installed by scripts/setup.sh), else
 # the default. A build links about 50 executables (the tests, the fuzz targets, the CLI): lld
@@ -91,6 +95,9 @@ add_subdirectory(apps/candela)
 if(CANDELA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(CANDELA_PYTHON AND NOT CANDELA_SANITIZE AND NOT CANDELA_SANITIZE_THREAD AND NOT CANDELA_FUZZ)
+  add_subdirectory(python)
 endif()
 if(CANDELA_FUZZ)
   add_subdirectory(fuzz)

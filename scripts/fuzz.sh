@@ -12,6 +12,8 @@
 #   FUZZ_RUNS       stop each target after this many executions (libFuzzer's -runs; SECONDS
 #                   still bounds the time): `FUZZ_RUNS=1000000 scripts/fuzz.sh all 86400` is the
 #                   long run of docs/RELIABILITY.md
+#   FUZZ_MAX_LEN    the longest input libFuzzer makes (its -max_len; by default the larger of
+#                   4096 bytes and the longest corpus file)
 # New inputs go to BUILD/fuzz-corpus/TARGET (fuzz/corpus/TARGET are the committed seeds, read
 # only); crashes, timeouts (30 s: a hang; ASan + UBSan + coverage make candela 15 to 60 times
 # slower than Release, so 30 s here is 0.5 to 2 s of Release work) and out-of-memory inputs
@@ -50,7 +52,7 @@ one() {
   local t=$1 corpus=$build/fuzz-corpus/$1 crashes=$build/fuzz-crashes/$1
   mkdir -p "$corpus" "$crashes"
   touch "$build/fuzz-$t.start"
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} -timeout="${FUZZ_TIMEOUT:-30}" -rss_limit_mb=2048 \
+  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" ${FUZZ_RUNS:+-runs=$FUZZ_RUNS} ${FUZZ_MAX_LEN:+-max_len=$FUZZ_MAX_LEN} -timeout="${FUZZ_TIMEOUT:-30}" -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$crashes/" "$corpus" "fuzz/corpus/$t" \
     > "$build/fuzz-$t.log" 2>&1 || true
   local execs cov found
@@ -64,6 +66,6 @@ one() {
     "${execs:-?}" "${cov:-?}" "$found" "$([ "$found" = 0 ] || echo " ($crashes; log $build/fuzz-$t.log)")"
 }
 export -f one
-export build seconds FUZZ_RUNS FUZZ_TIMEOUT
+export build seconds FUZZ_RUNS FUZZ_TIMEOUT FUZZ_MAX_LEN
 printf '%s\n' $run | xargs -P "${FUZZ_JOBS:-2}" -I{} bash -c 'one {}' | tee "$build/fuzz-summary.txt"
 ! grep -q 'crashes [1-9]' "$build/fuzz-summary.txt"

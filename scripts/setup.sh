@@ -13,6 +13,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
   libglfw3-dev libimgui-dev xvfb xauth imagemagick lld
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib
 )
 scripts/apt_install.sh "${packages[@]}"
 

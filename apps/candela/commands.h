@@ -40,8 +40,6 @@ struct RenderOptions {
 
 // --resolution W,H: sets the camera's image size (each 1 to 65536), else an InputError.
 void apply_resolution(Scene& scene, const std::vector<int>& resolution);
-// --accel NAME: NAME if it is one of accel_names() (scene_json.h), else an InputError.
-std::string accel_option(const std::string& name);
 
 // --time: a positive finite number of seconds (NaN, inf, 0 and negatives are refused).
 CLI::Validator time_budget_validator();

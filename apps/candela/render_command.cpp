@@ -15,8 +15,8 @@
 #include "candela/image/image_format.h"
 #include "candela/image/image_io.h"
 #include "candela/job/render_job.h"
+#include "candela/job/render_overrides.h"
 #include "candela/job/settings_check.h"
-#include "candela/lpe/lpe.h"
 #include "candela/render/checkpoint.h"
 #include "candela/scene/scene_json.h"
 #include "commands.h"
@@ -94,22 +94,7 @@ void add_render_command(CLI::App& app, RenderOptions& o) {
 }
 
 void apply_resolution(Scene& scene, const std::vector<int>& resolution) {
-  if (resolution.empty()) return;
-  for (const int v : resolution)
-    if (v < 1 || v > 65536)
-      throw InputError(
-          fmt::format("--resolution {},{}: expected WIDTH,HEIGHT, each an integer from 1 to 65536",
-                      resolution[0], resolution[1]));
-  scene.camera.width = resolution[0];
-  scene.camera.height = resolution[1];
-}
-
-std::string accel_option(const std::string& name) {
-  const std::vector<std::string>& names = accel_names();
-  if (std::find(names.begin(), names.end(), name) == names.end())
-    throw InputError(fmt::format("--accel {}: unknown acceleration structure; valid choices: {}",
-                                 name, fmt::join(names, ", ")));
-  return name;
+  if (!resolution.empty()) apply_resolution(scene, resolution[0], resolution[1], "--resolution");
 }
 
 int run_render(const RenderOptions& o) {
@@ -119,18 +104,8 @@ int run_render(const RenderOptions& o) {
   std::signal(SIGINT, on_sigint_while_loading);
   Scene scene = load_scene(o.scene);
   validate_integrator_settings(scene);
-  if (o.integrator) {
-    scene.render.integrator = *o.integrator;
-    scene.render.integrator_pointer.clear();
-  }
-  if (o.spp) scene.render.spp = *o.spp;
-  if (o.time_s) {
-    scene.render.time_budget_s = *o.time_s;
-    if (!o.spp) scene.render.spp.reset();  // --time alone: as many passes as the time allows
-  }
-  if (o.max_depth) scene.render.max_depth = *o.max_depth;
-  if (o.seed) scene.render.seed = *o.seed;
-  if (o.accel) scene.render.accel = accel_option(*o.accel);
+  apply_render_overrides(scene, {o.integrator, o.spp, o.time_s, o.max_depth, o.seed, o.accel},
+                         "--accel");
   apply_resolution(scene, o.resolution);
   for (const std::string& s : o.set) apply_setting_override(scene, s);
   if (!o.radiosity_export.empty())
@@ -139,29 +114,13 @@ int run_render(const RenderOptions& o) {
   scene.render.paths = o.paths;
   for (const std::string& assignment : o.lpe) {
     const size_t eq = assignment.find('=');
-    const std::string name = assignment.substr(0, eq);
-    const bool valid_name =
-        eq != std::string::npos && !name.empty() &&
-        name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_") ==
-            std::string::npos;
-    if (!valid_name)
-      throw InputError(fmt::format(
-          "--lpe '{}': expected NAME=EXPRESSION with NAME made of letters, digits and _",
-          assignment));
-    for (const char* reserved : {"albedo", "normal", "depth", "samples", "variance"})
-      if (name == reserved)
-        throw InputError(
-            fmt::format("--lpe '{}': the layer name '{}' is taken by an AOV; choose "
-                        "another",
-                        assignment, name));
-    for (const auto& [other, expression] : scene.render.lpe_layers)
-      if (other == name)
-        throw InputError(fmt::format("--lpe '{}': layer '{}' is given twice", assignment, name));
-    scene.render.lpe_layers.emplace_back(name, assignment.substr(eq + 1));
+    const std::string what = fmt::format("--lpe '{}'", assignment);
+    if (eq == std::string::npos)
+      throw InputError(what + ": expected NAME=EXPRESSION with NAME made of letters, digits and _");
+    add_lpe_layer(scene, assignment.substr(0, eq), assignment.substr(eq + 1), what);
   }
   // Parse every expression before any work, so a syntax error costs nothing.
-  if (!scene.render.paths.empty()) lpe::Expression::parse(scene.render.paths);
-  for (const auto& [name, expression] : scene.render.lpe_layers) lpe::Expression::parse(expression);
+  check_light_path_expressions(scene);
   const IntegratorInfo& info = resolve_integrator(scene);  // fail before any work
   if (!o.ray_tree_json.empty() && o.ray_tree.empty())
     throw InputError("--ray-tree-json needs --ray-tree X,Y");

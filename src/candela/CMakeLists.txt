@@ -7,6 +7,12 @@ foreach(module core image scene geometry camera media materials lights film lpe 
 endforeach()
 
 add_library(candela STATIC ${CANDELA_SOURCES})
+# Position-independent code, so that the Python module (python/, a shared object) links this
+# same library. -fno-semantic-interposition keeps what -fPIC would take away: calls within the
+# library stay direct and inlinable, as in an executable (GCC manual, "Options for Code
+# Generation Conventions"; Clang accepts it too).
+set_target_properties(candela PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_compile_options(candela PRIVATE -fno-semantic-interposition)
 if(CANDELA_FUZZ)
   # libFuzzer's coverage instrumentation for fuzz/, only in the files that read input
   # (fuzz/coverage_allowlist.txt says which and why).

@@ -20,6 +20,14 @@ ProgressReporter::ProgressReporter(const RenderControl& control, std::string lab
   thread_ = std::thread([this] { run(); });
 }
 
+double progress_fraction(const RenderControl& control) {
+  const double total = static_cast<double>(control.samples_total);
+  double fraction = total > 0 ? std::min(1.0, control.samples_done.load() / total) : 0.0;
+  if (control.time_budget_s && *control.time_budget_s > 0)
+    fraction = std::max(fraction, std::min(1.0, control.elapsed_s() / *control.time_budget_s));
+  return fraction;
+}
+
 ProgressReporter::~ProgressReporter() {
   finish();
 }
@@ -27,11 +35,7 @@ ProgressReporter::~ProgressReporter() {
 std::string ProgressReporter::line(bool final) const {
   const double elapsed = control_.elapsed_s();
   const double done = static_cast<double>(control_.samples_done.load());
-  const double total = static_cast<double>(control_.samples_total);
-  double frac = total > 0 ? std::min(1.0, done / total) : 0.0;
-  // Under a time budget the render ends when the time does, if not before.
-  if (control_.time_budget_s && *control_.time_budget_s > 0)
-    frac = std::max(frac, std::min(1.0, elapsed / *control_.time_budget_s));
+  const double frac = progress_fraction(control_);
   const double eta = frac > 0 ? elapsed * (1.0 - frac) / frac : -1.0;
   const double rays = static_cast<double>(control_.rays_traced.load());
   const std::string rate = elapsed > 0 ? fmt::format("{:.2f} Msamples/s, {:.2f} Mrays/s",
@@ -60,11 +64,7 @@ void ProgressReporter::run() {
       std::this_thread::sleep_for(150ms);
       continue;
     }
-    const double total = static_cast<double>(control_.samples_total);
-    double progress = total > 0 ? control_.samples_done.load() / total : 0.0;
-    if (control_.time_budget_s && *control_.time_budget_s > 0)
-      progress = std::max(progress, control_.elapsed_s() / *control_.time_budget_s);
-    const int decile = static_cast<int>(10.0 * std::min(progress, 1.0));
+    const int decile = static_cast<int>(10.0 * progress_fraction(control_));
     const auto now = std::chrono::steady_clock::now();
     if ((decile > last_decile && decile < 10) || now - last_print > 10s) {
       std::fprintf(stderr, "%s\n", line(false).c_str());

@@ -33,4 +33,9 @@ class ProgressReporter {
 
 std::string format_duration(double seconds);
 
+// How far a render is, from 0 to 1: samples done over samples to do, or under a time budget the
+// time used over the budget when that is further (the render ends when the time does, if not
+// before). 0 before the passes start (samples_total is 0 while the integrator prepares).
+double progress_fraction(const RenderControl& control);
+
 }  // namespace candela

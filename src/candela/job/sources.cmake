@@ -4,5 +4,6 @@ list(APPEND CANDELA_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/registry.cpp
   ${CMAKE_CURRENT_LIST_DIR}/settings_check.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render_job.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render_overrides.cpp
   ${CMAKE_CURRENT_LIST_DIR}/compare.cpp
 )

@@ -33,7 +33,8 @@ print(f"lamp '{lamp}': emission {old} -> {scene['materials'][lamp]['emission']}"
 size = (args.size, args.size)
 report = candela.compare(scene, ["path", "radiosity"], spp=args.spp, seed=1, resolution=size)
 for name, image in report["images"].items():
-    print(f"{name:>10}: mean {np.round(image.mean, 4)}, {image.render_time:.2f} s")
+    seconds = image.prepare_time + image.render_time
+    print(f"{name:>10}: mean {np.round(image.mean, 4)}, {seconds:.2f} s (prepare + render)")
 pair = report["pairs"][0]
 print("relative difference of the means:", np.round(pair["relative_difference"], 4),
       "agree" if pair["agree"] else f"{pair['blocks_outside']} of {pair['blocks']} blocks differ")
@@ -53,7 +54,7 @@ def display(image):  # linear radiance -> sRGB, as candela writes PNGs
 fig, axes = plt.subplots(1, 3, figsize=(10, 3.6), dpi=110)
 for ax, (name, image) in zip(axes, report["images"].items()):
     ax.imshow(display(image))
-    ax.set_title(f"{name}: {image.render_time:.2f} s")
+    ax.set_title(f"{name}: {image.prepare_time + image.render_time:.2f} s")
 axes[2].imshow(pair["difference"])
 axes[2].set_title("path − radiosity (red: path brighter)")
 for ax in axes:

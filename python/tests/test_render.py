@@ -50,7 +50,7 @@ def test_the_numpy_image_equals_the_clis_exr_bit_for_bit(tmp_path):
 
 def test_every_integrator_renders_and_matches_the_cli(tmp_path):
     document = lit_box_document(size=16)
-    for name in ["local", "whitted", "radiosity", "photon", "sppm"]:
+    for name in ["local", "whitted", "radiosity", "photon", "sppm", "gl"]:
         out = cli_render(tmp_path, document, "-i", name, "--spp", "2", "--seed", "1",
                          formats=["pfm"])
         image = candela.Scene(document).render(integrator=name, spp=2, seed=1)

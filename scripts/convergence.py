@@ -2,15 +2,19 @@
 """Convergence of candela's integrators on one scene: RMSE against a reference versus render time.
 
 Each integrator renders the scene at a rising sample budget (1, 2, 4, ... samples per pixel, or
-passes for sppm); each render's RMSE against the reference and its time (prepare + render, as
-Image.prepare_time + Image.render_time) go into a CSV file and a log-log plot (PNG and SVG, with
-matplotlib's Agg backend: no display). An unbiased estimator's RMSE falls as time^(-1/2) (the
-dashed guide); a biased one (radiosity, photon mapping) levels off at its bias.
+passes for sppm); each render's RMSE against the reference and its time go into a CSV file and a
+log-log plot (PNG and SVG, with matplotlib's Agg backend: no display). The time is the CPU time
+of the whole render (all threads, preparation included: the photon maps, the form factors),
+which other work on the machine changes far less than the wall clock; `--clock wall` plots
+the wall clock (Image.prepare_time + Image.render_time) instead. Both are in the CSV. An unbiased
+estimator's RMSE falls as time^(-1/2) (the dashed guide); a biased one (radiosity, photon
+mapping) levels off at its bias.
 
 Usage:
   PYTHONPATH=build/python scripts/convergence.py SCENE [-i path,photon,sppm]
       [--reference REF.exr | --reference-spp 4096] [--max-spp 256] [--resolution W,H]
-      [--threads N] [-o OUT]          writes OUT.csv, OUT.png, OUT.svg (default: SCENE's stem)
+      [--threads N] [--clock cpu|wall] [-o OUT]
+      writes OUT.csv, OUT.png, OUT.svg (default: SCENE's stem)
 
 Needs the module (build/python, docs/PYTHON.md), numpy and matplotlib (Debian python3-numpy,
 python3-matplotlib). docs/PYTHON.md, "Convergence plots", has the plots of the example scenes.
@@ -20,6 +24,7 @@ import csv
 import math
 import pathlib
 import sys
+import time
 
 import numpy as np
 
@@ -39,6 +44,8 @@ def parse_args(argv):
     p.add_argument("--resolution", help="WIDTH,HEIGHT (overrides the camera's)")
     p.add_argument("--threads", type=int, default=0, help="worker threads (0 = all cores)")
     p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--clock", choices=["cpu", "wall"], default="cpu",
+                   help="the time axis: CPU seconds of all threads (default) or wall seconds")
     p.add_argument("-o", "--output", help="output prefix (default: the scene's stem)")
     p.add_argument("--title", help="plot title (default: the scene file's name)")
     return p.parse_args(argv)
@@ -57,7 +64,7 @@ def rmse(image, reference):
     return float(np.sqrt(np.mean((image.astype(np.float64) - reference) ** 2)))
 
 
-def plot(rows, reference_mean, title, prefix):
+def plot(rows, reference_mean, title, prefix, clock):
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -65,12 +72,13 @@ def plot(rows, reference_mean, title, prefix):
     fig, ax = plt.subplots(figsize=(7, 4.8), dpi=120)
     for name in dict.fromkeys(r["integrator"] for r in rows):
         mine = [r for r in rows if r["integrator"] == name]
-        ax.loglog([r["seconds"] for r in mine], [r["rmse"] for r in mine], "o-", label=name)
+        ax.loglog([r[clock] for r in mine], [r["rmse"] for r in mine], "o-", label=name)
     unbiased = [r for r in rows if r["integrator"] == "path"] or rows
-    t0, e0 = unbiased[0]["seconds"], unbiased[0]["rmse"]
-    ts = np.geomspace(min(r["seconds"] for r in rows), max(r["seconds"] for r in rows), 20)
+    t0, e0 = unbiased[-1][clock], unbiased[-1]["rmse"]
+    ts = np.geomspace(min(r[clock] for r in rows), max(r[clock] for r in rows), 20)
     ax.loglog(ts, e0 * np.sqrt(t0 / ts), "k--", lw=0.8, label=r"$\propto t^{-1/2}$")
-    ax.set_xlabel("render time (s): prepare + render")
+    ax.set_xlabel("CPU time of the render (s), all threads, preparation included"
+                  if clock == "cpu_seconds" else "wall time of the render (s): prepare + render")
     ax.set_ylabel("RMSE against the reference")
     ax.set_title(f"{title} (reference mean {reference_mean:.4g})")
     ax.grid(True, which="both", lw=0.3)
@@ -99,26 +107,30 @@ def main(argv):
     rows = []
     for name in args.integrators.split(","):
         for spp in budgets(args.min_spp, args.max_spp):
+            cpu = time.process_time()
             image = scene.render(integrator=name, spp=spp, seed=args.seed, threads=args.threads,
                                  resolution=resolution)
+            cpu = time.process_time() - cpu
             array = np.asarray(image)
             if array.shape != reference.shape:
                 raise SystemExit(f"convergence: the render is {array.shape[1]}x{array.shape[0]} "
                                  f"and the reference {reference.shape[1]}x{reference.shape[0]}")
             row = {"integrator": name, "spp": spp,
-                   "seconds": image.prepare_time + image.render_time,
+                   "seconds": image.prepare_time + image.render_time, "cpu_seconds": cpu,
                    "rmse": rmse(array, reference)}
             row["relative_rmse"] = row["rmse"] / max(float(reference.mean()), 1e-300)
             rows.append(row)
-            print(f"{name:>10} {spp:6d} spp {row['seconds']:9.3f} s  RMSE {row['rmse']:.5g}",
+            print(f"{name:>10} {spp:6d} spp {row['seconds']:9.3f} s {cpu:9.3f} CPU s  "
+                  f"RMSE {row['rmse']:.5g}",
                   file=sys.stderr)
     prefix = args.output or pathlib.Path(args.scene).stem
     with open(f"{prefix}.csv", "w", newline="") as f:
-        writer = csv.DictWriter(f, fieldnames=["integrator", "spp", "seconds", "rmse",
-                                               "relative_rmse"])
+        writer = csv.DictWriter(f, fieldnames=["integrator", "spp", "seconds", "cpu_seconds",
+                                               "rmse", "relative_rmse"])
         writer.writeheader()
         writer.writerows(rows)
-    plot(rows, float(reference.mean()), args.title or pathlib.Path(args.scene).name, prefix)
+    plot(rows, float(reference.mean()), args.title or pathlib.Path(args.scene).name, prefix,
+         "cpu_seconds" if args.clock == "cpu" else "seconds")
     print(f"convergence: wrote {prefix}.csv, {prefix}.png, {prefix}.svg")
     return 0
 

@@ -23,7 +23,7 @@ def test_convergence_csv_shows_rmse_falling_for_path(tmp_path):
     # for 4-fold, and for a fall at each quadrupling of the samples.
     assert errors[-1] < errors[0] / 4
     assert all(errors[i + 2] < errors[i] for i in range(len(errors) - 2))
-    assert all(float(r["seconds"]) > 0 for r in rows)
+    assert all(float(r["seconds"]) > 0 and float(r["cpu_seconds"]) > 0 for r in rows)
     assert {r["integrator"] for r in rows} == {"path", "photon"}
     for ext in ["png", "svg"]:
         assert (tmp_path / f"box.{ext}").stat().st_size > 1000

@@ -20,10 +20,6 @@ namespace candela::python {
 
 namespace {
 
-py::tuple color_tuple(const Color& c) {
-  return py::make_tuple(c.r, c.g, c.b);
-}
-
 py::array owned_rgb(const Image& image) {
   py::array_t<float> array({image.height, image.width, 3});
   std::memcpy(array.mutable_data(), image.rgb.data(), image.rgb.size() * sizeof(float));

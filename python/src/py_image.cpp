@@ -32,11 +32,11 @@ py::dict layer_views(const PyImage& image, py::handle owner, bool aovs) {
   return views;
 }
 
+}  // namespace
+
 py::tuple color_tuple(const Color& c) {
   return py::make_tuple(c.r, c.g, c.b);
 }
-
-}  // namespace
 
 std::shared_ptr<PyImage> make_image(RenderResult&& result) {
   auto image = std::make_shared<PyImage>();

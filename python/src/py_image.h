@@ -37,6 +37,9 @@ std::shared_ptr<PyImage> make_image(RenderResult&& result);
 pybind11::array float_view(const float* data, int width, int height, int channels,
                            pybind11::handle owner);
 
+// (r, g, b) as a Python tuple of floats.
+pybind11::tuple color_tuple(const Color& c);
+
 void bind_image(pybind11::module_& m);
 
 }  // namespace candela::python

@@ -10,20 +10,6 @@ namespace candela::python {
 
 namespace {
 
-// RFC 6901: '~' is written ~0 and '/' is written ~1 in a pointer's tokens.
-std::string pointer_token(const std::string& key) {
-  std::string token;
-  for (const char c : key) {
-    if (c == '~')
-      token += "~0";
-    else if (c == '/')
-      token += "~1";
-    else
-      token += c;
-  }
-  return token;
-}
-
 std::string type_name(py::handle value) {
   return py::str(py::type::handle_of(value).attr("__name__")).cast<std::string>();
 }
@@ -53,7 +39,7 @@ scene_json::Json to_json(py::handle value, const std::string& where, const std::
                                      where, at, py::repr(key).cast<std::string>().substr(0, 100),
                                      type_name(key)));
       const std::string k = key.cast<std::string>();
-      object[k] = to_json(item, where, pointer + "/" + pointer_token(k));
+      object[k] = to_json(item, where, scene_json::child_pointer(pointer, k));
     }
     return object;
   }

@@ -31,6 +31,21 @@ struct Image {
   }
 };
 
+// An 8-bit RGB image: the codes a PNG file holds (after exposure, clamping and the sRGB curve:
+// to_8bit, image_io.h), not linear values; row 0 at the top, rgb.size() == 3 * width * height.
+struct Image8 {
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> rgb;
+
+  Image8() = default;
+  Image8(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(3) * w * h, 0) {}
+  const unsigned char* at(int x, int y) const {
+    return &rgb[3 * (static_cast<size_t>(y) * width + x)];
+  }
+  unsigned char* at(int x, int y) { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
+};
+
 // One extra layer of an EXR file beside the beauty image: `channels` names (e.g. {"R","G","B"}
 // or {"Z"}) stored as "<name>.<channel>", interleaved float data, width x height pixels.
 struct ImageLayer {

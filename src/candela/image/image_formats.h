@@ -27,8 +27,8 @@ bool exr_has_layer(std::string_view bytes, const std::string& name, const std::s
 std::string encode_pfm(const Image& image);
 Image decode_pfm(std::string_view bytes);
 
-// 8-bit PNG after scaling by 2^exposure, sRGB-encoded unless `srgb` is false (image_stb.cpp).
-std::string encode_png(const Image& image, double exposure, bool srgb = true);
+// 8-bit RGB PNG of the codes as they are (image_stb.cpp); to_8bit (image_io.h) makes them.
+std::string encode_png(const Image8& image);
 // PNG or JPEG, 8 or 16 bits, decoded from sRGB to linear.
 Image decode_sdr(std::string_view bytes);
 // Radiance RGBE (.hdr), already linear.

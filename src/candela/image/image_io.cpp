@@ -31,6 +31,14 @@ unsigned char encode_srgb8(double v, bool srgb) {
   return static_cast<unsigned char>(std::floor(s * 255.0 + 0.5));
 }
 
+Image8 to_8bit(const Image& image, const WriteOptions& options) {
+  const double scale = std::exp2(options.exposure);
+  Image8 codes(image.width, image.height);
+  for (size_t i = 0; i < codes.rgb.size(); ++i)
+    codes.rgb[i] = encode_srgb8(static_cast<double>(image.rgb[i]) * scale, options.srgb);
+  return codes;
+}
+
 // IEC 61966-2-1:1999 §5.2 (encoding) and §5.3 (decoding). The standard's constants make the two
 // branches meet only to about 3e-8 (encoding) and 3e-9 (decoding); they are kept as published.
 double linear_to_srgb(double v) {
@@ -142,9 +150,23 @@ void write_image(const std::string& path, const Image& image, const WriteOptions
         bytes = image_format::encode_pfm(image);
         break;
       case ImageFormat::kPng:
-        bytes = image_format::encode_png(image, options.exposure, options.srgb);
+        bytes = image_format::encode_png(to_8bit(image, options));
         break;
     }
+  } catch (const std::exception& e) {
+    throw InputError(fmt::format("cannot write '{}': {}", path, e.what()));
+  }
+  write_file_atomically(path, bytes);
+}
+
+void write_image(const std::string& path, const Image8& image) {
+  CANDELA_CHECK(image.width > 0 && image.height > 0 &&
+                image.rgb.size() == static_cast<size_t>(3) * image.width * image.height);
+  if (image_format_for_writing(path) != ImageFormat::kPng)
+    throw InputError(fmt::format("cannot write '{}': an 8-bit image is written as .png", path));
+  std::string bytes;
+  try {
+    bytes = image_format::encode_png(image);
   } catch (const std::exception& e) {
     throw InputError(fmt::format("cannot write '{}': {}", path, e.what()));
   }

@@ -24,6 +24,8 @@ struct WriteOptions {
 // hold the beauty image alone.
 void write_image(const std::string& path, const Image& image, const WriteOptions& options = {},
                  const std::vector<ImageLayer>& layers = {});
+// An 8-bit image as a PNG file (`path` must end in .png); throws InputError like write_image.
+void write_image(const std::string& path, const Image8& image);
 Image read_image(const std::string& path);
 // Layer `layer` of an EXR file (channels "<layer>.R", ".G", ".B"), e.g. the "variance" layer
 // candela writes; an empty optional if the file is not an EXR or has no such layer.
@@ -40,5 +42,8 @@ double srgb_to_linear(double v);
 // A linear value as an 8-bit PNG code: clamp to [0, 1], the sRGB curve if `srgb`, round to
 // nearest; non-finite values give 0.
 unsigned char encode_srgb8(double v, bool srgb);
+// The 8-bit codes write_image puts in a PNG of `image`: each value times 2^exposure, then
+// encode_srgb8 (the sRGB curve unless options.srgb is false).
+Image8 to_8bit(const Image& image, const WriteOptions& options = {});
 
 }  // namespace candela

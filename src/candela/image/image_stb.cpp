@@ -104,18 +104,14 @@ void check_png_chunks(std::string_view bytes) {
 
 }  // namespace
 
-std::string encode_png(const Image& image, double exposure, bool srgb) {
+std::string encode_png(const Image8& image) {
   check_stb_size(image.width, image.height);
-  const double scale = std::exp2(exposure);
-  std::vector<unsigned char> codes(image.rgb.size());
-  for (size_t i = 0; i < codes.size(); ++i)
-    codes[i] = encode_srgb8(static_cast<double>(image.rgb[i]) * scale, srgb);
   std::string bytes;
   auto append = [](void* context, void* data, int size) {
     static_cast<std::string*>(context)->append(static_cast<const char*>(data),
                                                static_cast<size_t>(size));
   };
-  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, codes.data(),
+  if (!stbi_write_png_to_func(append, &bytes, image.width, image.height, 3, image.rgb.data(),
                               3 * image.width))
     throw std::runtime_error("PNG encoding failed");
   return bytes;

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "candela/core/error.h"
 #include "candela/film/film_stats.h"
+#include "candela/image/false_colour.h"
 
 namespace candela {
 
@@ -51,25 +53,38 @@ FilmComparison compare_films(const Film& a, const Film& b, const CompareOptions&
   return r;
 }
 
-Image difference_image(const Film& a, const Film& b, double scale) {
+namespace {
+
+// luminance(a) - luminance(b) per pixel, row by row.
+std::vector<double> luminance_differences(const Film& a, const Film& b) {
   CANDELA_CHECK(a.width() == b.width() && a.height() == b.height());
   std::vector<double> d(static_cast<size_t>(a.width()) * a.height());
-  double largest = 0.0;
   for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const double v = luminance(a.pixel(x, y)) - luminance(b.pixel(x, y));
-      d[static_cast<size_t>(y) * a.width() + x] = v;
-      largest = std::max(largest, std::abs(v));
-    }
-  if (!(scale > 0.0)) scale = largest > 0.0 ? largest : 1.0;
+    for (int x = 0; x < a.width(); ++x)
+      d[static_cast<size_t>(y) * a.width() + x] =
+          luminance(a.pixel(x, y)) - luminance(b.pixel(x, y));
+  return d;
+}
+
+double largest_magnitude(const std::vector<double>& d) {
+  double largest = 0.0;
+  for (const double v : d) largest = std::max(largest, std::abs(v));
+  return largest > 0.0 ? largest : 1.0;
+}
+
+}  // namespace
+
+double difference_scale(const Film& a, const Film& b) {
+  return largest_magnitude(luminance_differences(a, b));
+}
+
+Image difference_image(const Film& a, const Film& b, double scale) {
+  const std::vector<double> d = luminance_differences(a, b);
+  if (!(scale > 0.0)) scale = largest_magnitude(d);
   Image img(a.width(), a.height());
   for (int y = 0; y < a.height(); ++y)
-    for (int x = 0; x < a.width(); ++x) {
-      const double t = std::clamp(d[static_cast<size_t>(y) * a.width() + x] / scale, -1.0, 1.0);
-      // White at 0, towards red (a brighter) or blue (a darker).
-      const Color c = t >= 0.0 ? Color(1.0, 1.0 - t, 1.0 - t) : Color(1.0 + t, 1.0 + t, 1.0);
-      img.set(x, y, c);
-    }
+    for (int x = 0; x < a.width(); ++x)
+      img.set(x, y, signed_false_colour(d[static_cast<size_t>(y) * a.width() + x] / scale));
   return img;
 }
 

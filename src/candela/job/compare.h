@@ -36,8 +36,12 @@ struct FilmComparison {
 
 FilmComparison compare_films(const Film& a, const Film& b, const CompareOptions& options = {});
 
-// Luminance of a - b per pixel in false colour: blue where a is darker, red where it is
-// brighter, white where equal; full saturation at `scale` (<= 0: the largest |difference|).
+// Luminance of a - b per pixel in false colour (signed_false_colour, image/false_colour.h): blue
+// where a is darker, red where it is brighter, white where equal; full saturation at `scale`
+// (<= 0: difference_scale(a, b)).
 Image difference_image(const Film& a, const Film& b, double scale = 0.0);
+// The scale difference_image takes when given none: the largest |luminance(a) - luminance(b)|
+// over the pixels, or 1 where the films are equal.
+double difference_scale(const Film& a, const Film& b);
 
 }  // namespace candela

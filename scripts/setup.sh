@@ -12,7 +12,7 @@ packages=(
   libopenvdb-dev libboost-dev python3-openvdb
   libgtest-dev libgmock-dev libbenchmark-dev
   libegl-dev libegl-mesa0 libgl1-mesa-dri libopengl-dev libgl-dev
-  libglfw3-dev libimgui-dev xvfb xauth imagemagick lld
+  libglfw3-dev libimgui-dev xvfb xauth imagemagick lld fonts-dejavu-core
 )
 scripts/apt_install.sh "${packages[@]}"
 

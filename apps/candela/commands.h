@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "candela/gl/viewer/viewer.h"
+#include "candela/image/image_io.h"
 #include "candela/job/render_job.h"
 #include "candela/scene/scene.h"
 
@@ -55,6 +56,10 @@ std::string shell_quote(const std::string& arg);
 // to resume or a file the scene reads (std::filesystem::equivalent: links and ./ included).
 void check_not_an_input(const std::string& flag, const std::string& output, const Scene& scene,
                         const RenderOptions& o);
+// How `candela render -o x.png` encodes a render: 2^exposure, and the sRGB curve unless the
+// integrator's values are display-referred (the OpenGL model's). compare's sheet uses it too, so
+// that its tiles are the PNGs render writes.
+WriteOptions image_write_options(const RenderResult& result, double exposure);
 // Writes the image (else a rescue copy ./candela-rescue-STEM.exr), the checkpoint of an
 // unfinished render (else ./candela-rescue-STEM.ckpt) with the command that continues it, and
 // reports the failures; returns the exit status (0, 1 on any failure, 130 interrupted).

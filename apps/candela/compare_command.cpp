@@ -12,6 +12,7 @@
 #include "candela/core/log.h"
 #include "candela/core/parallel.h"
 #include "candela/film/film_stats.h"
+#include "candela/image/contact_sheet.h"
 #include "candela/image/image_io.h"
 #include "candela/job/compare.h"
 #include "candela/job/render_job.h"
@@ -64,14 +65,18 @@ namespace {
 
 // Renders every scene, prints the table of means and every pair (or only `pairs` when given);
 // true if all pairs agree. `whole[i]`: scene i renders all its paths although the report is for
-// an expression. Difference images are named diff_A_vs_B<suffix>.png.
+// an expression. Difference images are named diff_A_vs_B<suffix>.png; the contact sheet of the
+// renders and the differences (image/contact_sheet.h), titled `title`, is sheet<suffix>.png.
 bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& labels,
             const std::vector<bool>& whole, const std::filesystem::path& dir,
-            const std::string& suffix, std::vector<std::pair<size_t, size_t>> pairs = {}) {
+            const std::string& title, const std::string& suffix,
+            std::vector<std::pair<size_t, size_t>> pairs = {}) {
   if (pairs.empty())
     for (size_t i = 0; i < scenes.size(); ++i)
       for (size_t j = i + 1; j < scenes.size(); ++j) pairs.emplace_back(i, j);
   std::vector<RenderResult> results;
+  ContactSheetInput sheet;
+  sheet.title = title;
   size_t width = 10;  // the label column
   for (const std::string& l : labels) width = std::max(width, l.size() + 1);
   std::printf("%s", fmt::format("{:<{}} {:>8} {:>12}  {:<38} {}\n", "integrator", width, "spp",
@@ -90,6 +95,13 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
                     achieved_spp(results.back()), results.back().render_s, st.mean.r, st.mean.g,
                     st.mean.b, "", st.standard_error.r, st.standard_error.g, st.standard_error.b)
             .c_str());
+    // The tile is the PNG `candela render` writes of this film (exposure 0).
+    const RenderResult& r = results.back();
+    sheet.images.push_back(
+        {to_8bit(r.film->resolve(), image_write_options(r, 0.0)),
+         {{labels[results.size() - 1] + (whole[results.size() - 1] ? "*" : "")},
+          {fmt::format("render {:.3f} s, {:g} spp", r.render_s, achieved_spp(r))},
+          {fmt::format("mean {:.3g} {:.3g} {:.3g}", st.mean.r, st.mean.g, st.mean.b)}}});
   }
   for (size_t i = 0; i < results.size(); ++i)
     if (achieved_spp(results[i]) < 2.0)
@@ -110,18 +122,30 @@ bool report(const std::vector<Scene>& scenes, const std::vector<std::string>& la
     const std::string image = (dir / file).string();
     WriteOptions wo;
     wo.srgb = false;
-    write_image(image, difference_image(*results[i].film, *results[j].film), wo);
-    std::printf(
-        "%s\n",
-        fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
-                    "{}",
-                    pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
-                    100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
-                    c.worst_block_y, c.worst_block_ratio,
-                    c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)"))
-            .c_str());
+    const double scale = difference_scale(*results[i].film, *results[j].film);
+    const Image difference = difference_image(*results[i].film, *results[j].film, scale);
+    write_image(image, difference, wo);
+    const std::string verdict =
+        c.agree() ? "AGREE" : (c.mean_agrees ? "DIFFER (blocks)" : "DIFFER (mean)");
+    sheet.differences.push_back(
+        {{to_8bit(difference, wo),
+          {{pair},
+           {fmt::format("means {:+.2f}% {:+.2f}% {:+.2f}%", 100.0 * c.relative_difference.r,
+                        100.0 * c.relative_difference.g, 100.0 * c.relative_difference.b)},
+           {verdict, c.agree() ? Rgb8{130, 220, 130} : Rgb8{250, 120, 100}}}},
+         scale});
+    std::printf("%s\n",
+                fmt::format("{:<24} ({:+.3f}%, {:+.3f}%, {:+.3f}%){:>10} {:>14}  ({}, {}) x{:.2f}  "
+                            "{}",
+                            pair, 100.0 * c.relative_difference.r, 100.0 * c.relative_difference.g,
+                            100.0 * c.relative_difference.b, "", c.blocks_outside, c.worst_block_x,
+                            c.worst_block_y, c.worst_block_ratio, verdict)
+                    .c_str());
     std::printf("  difference image: %s\n", image.c_str());
   }
+  const std::string sheet_file = (dir / fmt::format("sheet{}.png", suffix)).string();
+  write_image(sheet_file, make_contact_sheet(sheet).image);
+  std::printf("  sheet: %s\n", sheet_file.c_str());
   if (std::find(whole.begin(), whole.end(), true) != whole.end())
     std::printf("* does not support light path expressions: its whole image is compared\n");
   return all_agree;
@@ -192,8 +216,11 @@ int compare_two_scenes(const CompareOptions& o) {
   }
   const std::filesystem::path dir = output_folder(o.output_dir);
   ThreadLimit limit(o.threads);
+  const std::string title = fmt::format(
+      "{} against {}, {}x{}", std::filesystem::path(o.scene).filename().string(),
+      std::filesystem::path(o.against).filename().string(), a.camera.width, a.camera.height);
   const bool all_agree =
-      report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, "", pairs);
+      report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, title, "", pairs);
   std::printf(
       "\nAgreement: |a - b| <= 1 %% of b + 5 standard errors for the image mean, and 3 %% + 5 "
       "standard errors for each of 8x8 blocks; 'worst block' is the largest difference over its "
@@ -261,8 +288,11 @@ int run_compare(const CompareOptions& given) {
   const std::filesystem::path dir = output_folder(o.output_dir);
   ThreadLimit limit(o.threads);
   bool all_agree = true;
+  const std::string title =
+      fmt::format("{}, {}x{}", std::filesystem::path(o.scene).filename().string(),
+                  scene.camera.width, scene.camera.height);
   if (o.lpe.empty()) {
-    all_agree = report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, "");
+    all_agree = report(scenes, labels, std::vector<bool>(scenes.size(), false), dir, title, "");
   } else {
     for (size_t k = 0; k < o.lpe.size(); ++k) {
       std::vector<Scene> with_paths = scenes;
@@ -271,9 +301,12 @@ int run_compare(const CompareOptions& given) {
         whole.push_back(!resolve_integrator(s).supports_lpe);
         if (!whole.back()) s.render.paths = o.lpe[k];
       }
-      std::printf("%sLight path expression %zu: %s\n", k ? "\n" : "", k + 1,
-                  lpe::Expression::parse(o.lpe[k]).to_string().c_str());
-      all_agree = report(with_paths, labels, whole, dir, fmt::format("_lpe{}", k + 1)) && all_agree;
+      const std::string expression = lpe::Expression::parse(o.lpe[k]).to_string();
+      std::printf("%sLight path expression %zu: %s\n", k ? "\n" : "", k + 1, expression.c_str());
+      all_agree =
+          report(with_paths, labels, whole, dir, fmt::format("{}, paths {}", title, expression),
+                 fmt::format("_lpe{}", k + 1)) &&
+          all_agree;
     }
   }
   std::printf(

@@ -111,6 +111,13 @@ std::string absolute(const std::string& path) {
 
 }  // namespace
 
+WriteOptions image_write_options(const RenderResult& result, double exposure) {
+  WriteOptions wo;
+  wo.exposure = exposure;
+  wo.srgb = !result.display_referred;
+  return wo;
+}
+
 int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::string& output,
                          RenderResult& result) {
   std::vector<std::string> failures = std::move(result.output_failures);
@@ -139,9 +146,7 @@ int write_render_outputs(const RenderOptions& o, const Scene& scene, const std::
   // The image; when it cannot be written, a rescue copy (EXR: linear, every layer) in the
   // working directory.
   const Image image = result.film->resolve();
-  WriteOptions wo;
-  wo.exposure = o.exposure;
-  wo.srgb = !result.display_referred;
+  const WriteOptions wo = image_write_options(result, o.exposure);
   std::string written = output;
   try {
     write_image(output, image, wo,

@@ -34,3 +34,12 @@ foreach(case memory_photon memory_sppm memory_radiosity_patches memory_radiosity
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/robust_test.sh $<TARGET_FILE:candela_cli> ${case})
   set_tests_properties(cli.robust.${case} PROPERTIES LABELS cli TIMEOUT 60)
 endforeach()
+
+# compare's contact sheet (tests/cli/compare_sheet_test.sh): its size from the layout rules, each
+# integrator's tile equal to the PNG `candela render` writes, one sheet per --lpe expression.
+foreach(case tiles_are_the_renders lpe_sheets_and_write_failure)
+  add_test(NAME cli.compare_sheet.${case}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/compare_sheet_test.sh $<TARGET_FILE:candela_cli>
+                   ${case})
+  set_tests_properties(cli.compare_sheet.${case} PROPERTIES LABELS cli TIMEOUT 60)
+endforeach()

@@ -55,3 +55,24 @@ def test_a_time_budget_ends_the_render_with_an_image():
     image = candela.Scene(lit_box_document(size=32)).render(spp=None, time=0.5, seed=0)
     assert image.out_of_time and image.spp >= 1
     assert np.all(np.isfinite(np.asarray(image)))
+
+
+def test_keyboard_interrupt_during_preparation_stops_it_and_has_no_image():
+    # 2 * 10^7 photons take seconds to trace; Ctrl-C stops the tracing at its next chunk
+    # (core/render_control.h) before any pass, so there is no image to keep.
+    scene = candela.Scene(lit_box_document(size=32))
+    sent = []
+
+    def interrupt():
+        time.sleep(0.5)
+        sent.append(time.monotonic())
+        _thread.interrupt_main()
+
+    timer = threading.Thread(target=interrupt)
+    timer.start()
+    with pytest.raises(candela.RenderInterrupted, match="before any pass") as caught:
+        scene.render(integrator="photon", spp=4, settings={"photon": {"count": 20000000}})
+    stopped = time.monotonic()
+    timer.join()
+    assert stopped - sent[0] < 1.0
+    assert caught.value.image is None

@@ -58,20 +58,20 @@ def test_a_time_budget_ends_the_render_with_an_image():
 
 
 def test_keyboard_interrupt_during_preparation_stops_it_and_has_no_image():
-    # 2 * 10^7 photons take seconds to trace; Ctrl-C stops the tracing at its next chunk
+    # 10^7 photons take seconds to trace; Ctrl-C stops the tracing at its next chunk
     # (core/render_control.h) before any pass, so there is no image to keep.
     scene = candela.Scene(lit_box_document(size=32))
     sent = []
 
     def interrupt():
-        time.sleep(0.5)
+        time.sleep(0.3)
         sent.append(time.monotonic())
         _thread.interrupt_main()
 
     timer = threading.Thread(target=interrupt)
     timer.start()
     with pytest.raises(candela.RenderInterrupted, match="before any pass") as caught:
-        scene.render(integrator="photon", spp=4, settings={"photon": {"count": 20000000}})
+        scene.render(integrator="photon", spp=4, settings={"photon": {"count": 10000000}})
     stopped = time.monotonic()
     timer.join()
     assert stopped - sent[0] < 1.0

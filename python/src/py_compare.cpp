@@ -96,10 +96,10 @@ difference (numpy H x W x 3: luminance of a - b in false colour, red where a is 
           labels.push_back(count > 1 ? fmt::format("{}#{}", integrators[i], i + 1)
                                      : integrators[i]);
           RenderArgs args;
-          args.integrator = integrators[i];
-          args.spp = spp;
-          args.seed = seed;
-          args.time_s = time;
+          args.overrides.integrator = integrators[i];
+          args.overrides.spp = spp;
+          args.overrides.seed = seed;
+          args.overrides.time_s = time;
           args.resolution = resolution;
           args.settings = settings;
           scenes.push_back(scene.build(args));  // every scene checks before any work

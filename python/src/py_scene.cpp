@@ -65,15 +65,14 @@ Scene PyScene::build(const RenderArgs& args) const {
   }
   Scene scene = load_scene_document(document, path_, meshes_.get());
   validate_integrator_settings(scene);
-  if (args.spp && *args.spp < 1)
+  const RenderOverrides& o = args.overrides;
+  if (o.spp && *o.spp < 1)
     throw InputError(
-        fmt::format("render(spp={}): expected a positive number of samples per pixel", *args.spp));
-  if (args.time_s && !(std::isfinite(*args.time_s) && *args.time_s > 0.0))
+        fmt::format("render(spp={}): expected a positive number of samples per pixel", *o.spp));
+  if (o.time_s && !(std::isfinite(*o.time_s) && *o.time_s > 0.0))
     throw InputError(
-        fmt::format("render(time={}): expected a positive finite number of seconds", *args.time_s));
-  apply_render_overrides(
-      scene, {args.integrator, args.spp, args.time_s, args.max_depth, args.seed, args.accel},
-      "render(accel=...):");
+        fmt::format("render(time={}): expected a positive finite number of seconds", *o.time_s));
+  apply_render_overrides(scene, o, "render(accel=...):");
   if (args.resolution)
     apply_resolution(scene, args.resolution->first, args.resolution->second,
                      "render(resolution=...)");
@@ -163,8 +162,8 @@ rendered or validated, with the loader's messages (candela.SceneError).)doc")
              std::optional<double> time, std::optional<int> max_depth,
              std::optional<std::pair<long long, long long>> resolution,
              std::optional<std::string> accel) {
-            RenderArgs args{integrator, spp,   seed,     time,  max_depth,
-                            resolution, accel, settings, paths, lpe};
+            RenderArgs args{
+                {integrator, spp, time, max_depth, seed, accel}, resolution, settings, paths, lpe};
             if (threads < 0)
               throw InputError(
                   fmt::format("render(threads={}): expected 0 (all cores) or more", threads));

@@ -13,20 +13,17 @@
 #include <utility>
 #include <vector>
 
+#include "candela/job/render_overrides.h"
 #include "candela/scene/importers/imported_scene.h"
 #include "candela/scene/scene.h"
 
 namespace candela::python {
 
-// The arguments of Scene.render (and of compare) that change the loaded scene.
+// The arguments of Scene.render (and of compare) that change the loaded scene: the CLI's
+// overrides (job/render_overrides.h) and what the module adds.
 struct RenderArgs {
-  std::optional<std::string> integrator;
-  std::optional<int> spp;
-  std::optional<unsigned long long> seed;
-  std::optional<double> time_s;
-  std::optional<int> max_depth;
+  RenderOverrides overrides;
   std::optional<std::pair<long long, long long>> resolution;
-  std::optional<std::string> accel;
   pybind11::object settings = pybind11::none();  // {"path": {"max_depth": 4}, ...}
   std::optional<std::string> paths;
   pybind11::object lpe = pybind11::none();  // {"direct": "L D E", ...}
